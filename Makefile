@@ -43,6 +43,15 @@ SANFLAGS := -fsanitize=address,undefined,float-cast-overflow \
 endif
 # --- end of SANITIZE=clang
 
+# --- make test SANITIZE=thread: ThreadSanitizer over the drawing threads
+# (lib/tiles_pool.c) and everything else; its own build tree.
+ifeq ($(SANITIZE),thread)
+BUILD   := build-tsan
+TOOLBIN := $(BUILD)/bin
+SANFLAGS := -fsanitize=thread -fno-omit-frame-pointer
+endif
+# --- end of SANITIZE=thread
+
 # The version is the public header's IRISGL_VERSION_MAJOR/MINOR/PATCH.
 version_part = $(shell sed -n 's/^\#define IRISGL_VERSION_$(1) *\([0-9]*\).*/\1/p' include/irisgl.h)
 VERSION := $(call version_part,MAJOR).$(call version_part,MINOR).$(call version_part,PATCH)
@@ -68,6 +77,10 @@ ALL_CPPFLAGS := -Iinclude -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) $(CPPFLAGS)
 ALL_CFLAGS   := $(STD) $(WARN) $(SANFLAGS) $(CFLAGS)
 ALL_LDFLAGS  := $(SANFLAGS) $(LDFLAGS)
 LIB_LIBS     := $(PNG_LIBS) $(EXR_LIBS) -lm
+# --- drawing threads (lib/tiles_pool.c): POSIX threads
+ALL_CFLAGS += -pthread
+LIB_LIBS   += -pthread
+# --- end of drawing threads
 
 LIB_SRC := $(wildcard lib/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)

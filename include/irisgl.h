@@ -1625,6 +1625,26 @@ IRISGL_API void irisgl_tempfile_watch_signals(void);
 
 /* END temporary files */
 
+/* BEGIN drawing threads (lib/tiles_pool.c) */
+
+/*
+ * Parallel rasterization: polygons, lines, points and clears are drawn by
+ * n threads, each owning bands of the framebuffer, with pixels exactly
+ * those drawn by one thread.  Every readback, frame written, gflush,
+ * finish, swapbuffers and irisgl_get_framebuffer waits for the drawing
+ * before it; framebuffer pointers show drawing up to the last such call.
+ */
+
+/* Sets how many threads draw (1 draws on the calling thread), after the
+ * drawing already done; the default is IRISGL_THREADS, or else the cores
+ * the process may use.  n outside 1..1024 is one warning, ignored. */
+IRISGL_API void irisgl_set_threads(int n);
+
+/* How many threads draw. */
+IRISGL_API int irisgl_get_threads(void);
+
+/* END drawing threads */
+
 #ifdef IRISGL_NO_GENERIC_TYPES
 #undef Boolean
 #undef Object

@@ -26,6 +26,7 @@
 #include "context.h"
 #include "frame.h"
 #include "planes.h"
+#include "tiles.h"
 
 /* IRISGL_DISPLAY=window asks for the live display; unset, empty or
  * "headless" is headless, and any other value is one warning, then
@@ -306,6 +307,7 @@ static const uint32_t *shown_pixels(struct igl_context *c,
 {
     size_t n = (size_t)w->fb.width * (size_t)w->fb.height;
     struct igl_shown *s = w->shown;
+    igl_tiles_sync(c);
     if (!igl_frame_needs_resolve(c, w))
         return igl_frame_visible(w);
     if (s->rgba_size < n) {

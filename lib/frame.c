@@ -20,6 +20,7 @@
 
 #include "fragment.h"
 #include "planes.h"
+#include "tiles.h"
 
 int igl_frame_alloc(struct igl_framebuffer *fb, int width, int height,
                     int doublebuffer)
@@ -149,31 +150,47 @@ static void fill_block_masked(uint32_t *buf, int w, int x0, int n, int y0,
     }
 }
 
+void igl_frame_fill_rect(const struct igl_raster_target *t,
+                         const struct igl_rect *r,
+                         const struct igl_frame_fill *f)
+{
+    int n = r->right - r->left + 1;
+    for (int b = 0; b < 2 && f->do_color; b++) {
+        if (!t->color[b])
+            continue;
+        if (f->masked)
+            fill_block_masked(t->color[b], t->width, r->left, n, r->bottom,
+                              r->top, f->rgba, &f->m);
+        else
+            fill_block(t->color[b], t->width, r->left, n, r->bottom, r->top,
+                       f->rgba);
+    }
+    if (f->do_z)
+        fill_block((uint32_t *)t->z, t->width, r->left, n, r->bottom, r->top,
+                   (uint32_t)f->z);
+}
+
 /* Fills the clip rectangle of the draw buffers with rgba (through the
- * write mask and pattern of m, when given) and/or the z buffer with z. */
+ * write mask and pattern of m, when given) and/or the z buffer with z;
+ * the raster threads do it band by band (tiles.c). */
 static void fill_rect(struct igl_context *c, struct igl_window *w,
                       int do_color, uint32_t rgba, int do_z, int32_t z,
                       const struct igl_raster_mode *m)
 {
     struct igl_raster_target t;
-    int n;
+    struct igl_frame_fill f;
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;
-    n = t.clip.right - t.clip.left + 1;
-    for (int b = 0; b < 2 && do_color; b++) {
-        if (!t.color[b])
-            continue;
-        if (m && (m->keepmask || m->pattern))
-            fill_block_masked(t.color[b], t.width, t.clip.left, n,
-                              t.clip.bottom, t.clip.top, rgba, m);
-        else
-            fill_block(t.color[b], t.width, t.clip.left, n, t.clip.bottom,
-                       t.clip.top, rgba);
-    }
-    if (do_z)
-        fill_block((uint32_t *)t.z, t.width, t.clip.left, n, t.clip.bottom,
-                   t.clip.top, (uint32_t)z);
+    memset(&f, 0, sizeof f);
+    f.do_color = do_color;
+    f.do_z = do_z;
+    f.rgba = rgba;
+    f.z = z;
+    f.masked = m && (m->keepmask || m->pattern);
+    if (f.masked)
+        f.m = *m;
+    igl_tiles_fill(c, &t, &f);
 }
 
 /* The current colour as stored: packed RGBA, or the index. */
@@ -290,6 +307,7 @@ void igl_frame_write(struct igl_context *c, struct igl_window *w, long x1,
 {
     struct igl_raster_target t;
     long n = 0;
+    igl_tiles_sync(c);
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;

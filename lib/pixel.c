@@ -28,6 +28,7 @@
 #include "fragment.h"
 #include "frame.h"
 #include "planes.h"
+#include "tiles.h"
 
 static struct igl_rect ordered(const struct igl_rect *r)
 {
@@ -43,6 +44,8 @@ int igl_pixel_target(struct igl_context *c, struct igl_window *w,
                      struct igl_raster_target *t)
 {
     struct igl_rect v = ordered(&w->st.viewport);
+    /* pixel writes and text draw straight into the framebuffer */
+    igl_tiles_sync(c);
     if (!igl_frame_target(c, w, t))
         return 0;
     if (t->clip.left < v.left) t->clip.left = v.left;
@@ -322,8 +325,10 @@ static unsigned long *read_values(struct igl_context *c, struct igl_window *w,
     unsigned long *v = malloc(n * sizeof *v);
     if (!v)
         igl_warn(c, call, "out of memory for the rectangle (ignored)");
-    else
+    else {
+        igl_tiles_sync(c);
         igl_frame_read(w, x1, y1, x2, y2, v);
+    }
     return v;
 }
 

@@ -29,6 +29,7 @@
 #include "matrix.h"
 #include "raster.h"
 #include "select.h"
+#include "tiles.h"
 
 /* ---- vertices -------------------------------------------------------- */
 
@@ -225,7 +226,7 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;
-    igl_raster_fill_polygon(&t, &mode, &poly);
+    igl_tiles_polygon(c, &t, &mode, &poly);
 }
 
 /* The line style's phase for a segment from clip position a to b: it
@@ -320,7 +321,7 @@ static void emit_line(struct igl_context *c, struct igl_window *w,
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;
-    igl_raster_line(&t, &mode, p0, z0, ca.a, p1, z1, cb.a, st->linewidth);
+    igl_tiles_line(c, &t, &mode, p0, z0, ca.a, p1, z1, cb.a, st->linewidth);
 }
 
 static void emit_point(struct igl_context *c, struct igl_window *w,
@@ -357,7 +358,7 @@ static void emit_point(struct igl_context *c, struct igl_window *w,
         for (int i = 0; i < st->pntsize; i++) {
             float q[2] = { p[0] + (float)(i - (st->pntsize - 1) / 2),
                            p[1] + (float)(j - (st->pntsize - 1) / 2) };
-            igl_raster_point(&t, &mode, q, z, col);
+            igl_tiles_point(c, &t, &mode, q, z, col);
         }
 }
 

@@ -80,11 +80,12 @@ static int z_expected(long func, int in, int stored)
 /* The z the span's pixels get (read back from a ZF_ALWAYS draw). */
 static int incoming_z(int n, int gouraud)
 {
-    irisgl_framebuffer f = fb();
+    irisgl_framebuffer f;
 
     zfunction(ZF_ALWAYS);
     czclear(BG, getgdesc(GD_ZMAX));
     draw_span(n, gouraud);
+    f = fb();                   /* the pointers show drawing after a sync */
     return f.z[ROW * W + X0];
 }
 
@@ -116,6 +117,7 @@ static void zfunction_on_every_span_loop(void)
                         blendfunction(BF_SA, BF_MSA);
                     zfunction(func);
                     draw_span(n, gouraud);
+                    f = fb();   /* the pointers show drawing after a sync */
                     for (int x = 0; x < W; x++) {
                         int i = ROW * W + x, stored = zin + (i % 3) - 1;
                         int inside = x >= X0 && x < X0 + n;
@@ -209,6 +211,7 @@ static void blend_factors_every_pair(void)
                 rectfi(X0, ROW, X0, ROW);
                 rectfi(X0 + 2, ROW + 1, X0 + 9, ROW + 1);
                 blendfunction(BF_ONE, BF_ZERO);
+                f = fb();       /* the pointers show drawing after a sync */
                 want = expected_blend(src_f[a], dst_f[b], src, dst);
                 for (int k = 0; k < 9; k++) {
                     int x = k == 0 ? X0 : X0 + 1 + k, y = k == 0 ? ROW : ROW + 1;

@@ -1,0 +1,492 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tiles.c - recording primitives into batches and drawing a batch band
+ * by band.
+ *
+ * A batch is an arena of copied primitives (their target, mode and
+ * vertices) and, for each horizontal band of BAND_ROWS framebuffer rows,
+ * the list of primitives whose rows reach it, in the order the program
+ * drew them.  A band is drawn by one thread through the raster stage's
+ * tile window (raster.h), which writes only the band's pixels and gives
+ * each of them the value it gets untiled: so pixels do not depend on how
+ * many threads draw, and a band's colour and z stay in cache while all
+ * of the batch's work on it is done, clears included.
+ *
+ * The main thread hands a batch to the pool (tiles_pool.c) as soon as it
+ * holds enough work and the pool is idle, and goes on transforming the
+ * next primitives into the other batch meanwhile; a batch that grows
+ * past a bound while the pool is busy waits for it, so queued memory
+ * stays bounded.  docs/design.md, "Parallel rasterization", says why.
+ */
+#include "tiles.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "grow.h"
+#include "tiles_int.h"
+
+/* Rows a band holds: a 1280-pixel band is 320 KB of colour and z.
+ * Until the raster stage has its tile window, one band holds them all. */
+#define TILE_WINDOW 0
+#define BAND_ROWS (TILE_WINDOW ? 32 : (1 << 24))
+/* Estimated work (pixels touched, plus a fixed cost a primitive) that
+ * makes a batch worth handing to an idle pool; and the bounds past which
+ * a batch waits for a busy pool rather than growing. */
+#define SUBMIT_WORK (128.0 * 1024.0)
+#define PRIMITIVE_WORK 64.0
+#define BATCH_BYTES ((size_t)8 << 20)
+#define BATCH_COMMANDS ((size_t)1 << 16)
+
+/* ---- recording -------------------------------------------------------- */
+
+enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL };
+
+/* Where and how a run of primitives draws: the target and mode as given,
+ * the pattern copied into the arena (its offset; 0 for none). */
+struct cmd_state {
+    struct igl_raster_target t;
+    struct igl_raster_mode m;
+    size_t pattern;
+    size_t pattern_bytes;
+};
+
+struct polygon_data {
+    int n;                      /* then z[n], color[n][4], X[n], Y[n] */
+};
+
+struct line_data {
+    float p0[2], p1[2];
+    double z0, z1;
+    float c0[4], c1[4];
+    int width;
+};
+
+struct point_data {
+    float p[2];
+    double z;
+    float c[4];
+};
+
+struct fill_data {
+    struct igl_frame_fill f;    /* f.m is the state's mode */
+};
+
+#define ALIGN 16
+
+static void batch_reset(struct igl_batch *b)
+{
+    b->used = ALIGN;            /* offset 0 means "none" */
+    b->ncmds = 0;
+    b->last_state = 0;
+    b->work = 0.0;
+    for (size_t i = 0; i < b->nbands; i++)
+        b->bands[i].n = 0;
+    b->nbands = 0;
+    b->width = b->height = 0;
+}
+
+void igl_batch_free(struct igl_batch *b)
+{
+    free(b->arena);
+    free(b->cmds);
+    for (size_t i = 0; i < b->bands_cap; i++)
+        free(b->bands[i].cmd);
+    free(b->bands);
+    memset(b, 0, sizeof *b);
+}
+
+/* Room for size bytes in the arena: the offset, or 0 when memory runs
+ * out. */
+static size_t arena_take(struct igl_batch *b, size_t size)
+{
+    size_t at = (b->used + ALIGN - 1) & ~(size_t)(ALIGN - 1);
+    if (at < ALIGN)
+        at = ALIGN;
+    if (at + size < at)
+        return 0;
+    if (igl_grow((void **)&b->arena, &b->arena_cap, at + size, 1) < 0)
+        return 0;
+    b->used = at + size;
+    return at;
+}
+
+/* The batch's state for t and m: the last one when they are the same. */
+static size_t state_for(struct igl_batch *b, const struct igl_raster_target *t,
+                        const struct igl_raster_mode *m)
+{
+    size_t bytes = m->pattern
+        ? (size_t)m->pattern_size * (size_t)(m->pattern_size / 16) *
+          sizeof *m->pattern : 0;
+    size_t at, pat = 0;
+    struct cmd_state *s;
+    if (b->last_state) {
+        s = (struct cmd_state *)(b->arena + b->last_state);
+        if (memcmp(&s->t, t, sizeof *t) == 0 &&
+            s->pattern_bytes == bytes &&
+            (!bytes || memcmp(b->arena + s->pattern, m->pattern, bytes) == 0)) {
+            struct igl_raster_mode a = s->m, z = *m;
+            a.pattern = z.pattern = NULL;
+            if (memcmp(&a, &z, sizeof a) == 0)
+                return b->last_state;
+        }
+    }
+    if (!(at = arena_take(b, sizeof *s)))
+        return 0;
+    if (bytes && !(pat = arena_take(b, bytes)))
+        return 0;
+    s = (struct cmd_state *)(b->arena + at);
+    memset(s, 0, sizeof *s);
+    s->t = *t;
+    s->m = *m;
+    s->m.pattern = NULL;
+    s->pattern = pat;
+    s->pattern_bytes = bytes;
+    if (bytes)
+        memcpy(b->arena + pat, m->pattern, bytes);
+    b->last_state = at;
+    return at;
+}
+
+/* Rows lo..hi (window pixels, any doubles) as bands of the batch, cut
+ * to the clip rectangle; 0 when they miss it. */
+static int band_range(const struct igl_raster_target *t, double lo, double hi,
+                      size_t *b0, size_t *b1)
+{
+    double bottom = t->clip.bottom, top = t->clip.top;
+    if (!(lo >= bottom))
+        lo = bottom;
+    if (!(hi <= top))
+        hi = top;
+    if (lo > hi)
+        return 0;
+    *b0 = (size_t)lo / BAND_ROWS;
+    *b1 = (size_t)hi / BAND_ROWS;
+    return 1;
+}
+
+/* The batch's bands cover t's framebuffer: 0, or -1 when the batch must
+ * first be drawn (a larger framebuffer than its bands) or memory runs
+ * out. */
+static int bands_cover(struct igl_batch *b, const struct igl_raster_target *t)
+{
+    size_t need = ((size_t)t->height + BAND_ROWS - 1) / BAND_ROWS;
+    if (b->ncmds && (t->height > b->height || t->width > b->width))
+        return -1;
+    if (need <= b->nbands && b->ncmds)
+        return 0;
+    if (need > b->bands_cap) {
+        size_t old = b->bands_cap;
+        if (igl_grow((void **)&b->bands, &b->bands_cap, need,
+                     sizeof *b->bands) < 0)
+            return -1;
+        memset(b->bands + old, 0, (b->bands_cap - old) * sizeof *b->bands);
+    }
+    if (need > b->nbands)
+        b->nbands = need;
+    if (t->width > b->width)
+        b->width = t->width;
+    if (t->height > b->height)
+        b->height = t->height;
+    return 0;
+}
+
+/* Records one command reaching bands b0..b1: 0, or -1 (nothing recorded)
+ * when memory runs out. */
+static int add_cmd(struct igl_batch *b, int kind, size_t state, size_t data,
+                   size_t b0, size_t b1, double work)
+{
+    struct igl_cmd *cm;
+    for (size_t i = b0; i <= b1; i++)
+        if (igl_grow((void **)&b->bands[i].cmd, &b->bands[i].cap,
+                     b->bands[i].n + 1, sizeof *b->bands[i].cmd) < 0)
+            return -1;
+    if (b->ncmds >= 0xffffffffu ||
+        igl_grow((void **)&b->cmds, &b->cmds_cap, b->ncmds + 1,
+                 sizeof *b->cmds) < 0)
+        return -1;
+    cm = b->cmds + b->ncmds;
+    cm->kind = kind;
+    cm->state = state;
+    cm->data = data;
+    for (size_t i = b0; i <= b1; i++)
+        b->bands[i].cmd[b->bands[i].n++] = (uint32_t)b->ncmds;
+    b->ncmds++;
+    b->work += work;
+    return 0;
+}
+
+/* After a command: hands the batch to an idle pool once it holds enough
+ * work, or to a busy one (waiting for it) once it is large. */
+static void after_record(struct igl_context *c, struct igl_tiles *tl)
+{
+    struct igl_batch *b = tl->rec;
+    if (b->work >= SUBMIT_WORK && !igl_pool_busy(tl))
+        igl_tiles_submit(c, tl);
+    else if (b->used >= BATCH_BYTES || b->ncmds >= BATCH_COMMANDS)
+        igl_tiles_submit(c, tl);
+}
+
+/* The recording batch, ready for a command on t; NULL when threads are
+ * off (draw at once). */
+static struct igl_batch *recording(struct igl_context *c,
+                                   const struct igl_raster_target *t)
+{
+    struct igl_tiles *tl = igl_tiles_get(c);
+    if (!tl || tl->threads <= 1)
+        return NULL;
+    if (bands_cover(tl->rec, t) < 0) {
+        igl_tiles_submit(c, tl);
+        if (bands_cover(tl->rec, t) < 0)
+            return NULL;
+    }
+    return tl->rec;
+}
+
+/* When recording failed (memory): everything recorded is drawn, then
+ * the caller draws this primitive at once. */
+static void record_failed(struct igl_context *c, struct igl_batch *b,
+                          size_t used, size_t ncmds_state)
+{
+    (void)ncmds_state;
+    b->used = used;
+    b->last_state = 0;
+    igl_tiles_sync(c);
+}
+
+void igl_tiles_polygon(struct igl_context *c,
+                       const struct igl_raster_target *t,
+                       const struct igl_raster_mode *m,
+                       const struct igl_raster_polygon *p)
+{
+    struct igl_batch *b = recording(c, t);
+    size_t used, state, data, b0, b1, n = (size_t)p->n;
+    int32_t ymin, ymax, xmin, xmax;
+    char *d;
+    if (!b || p->n <= 0) {
+        igl_raster_fill_polygon(t, m, p);
+        return;
+    }
+    ymin = ymax = p->Y[0];
+    xmin = xmax = p->X[0];
+    for (int i = 1; i < p->n; i++) {
+        if (p->Y[i] < ymin) ymin = p->Y[i];
+        if (p->Y[i] > ymax) ymax = p->Y[i];
+        if (p->X[i] < xmin) xmin = p->X[i];
+        if (p->X[i] > xmax) xmax = p->X[i];
+    }
+    /* a row more each way than the rows whose centres it spans */
+    if (!band_range(t, (double)ymin / IGL_SUBPIXEL_ONE - 1.0,
+                    (double)ymax / IGL_SUBPIXEL_ONE + 1.0, &b0, &b1))
+        return;
+    used = b->used;
+    if (!(state = state_for(b, t, m)) ||
+        !(data = arena_take(b, sizeof(struct polygon_data) +
+                               n * (sizeof *p->z + sizeof *p->color +
+                                    2 * sizeof *p->X))))
+        goto failed;
+    d = b->arena + data;
+    ((struct polygon_data *)d)->n = p->n;
+    d += sizeof(struct polygon_data);
+    memcpy(d, p->z, n * sizeof *p->z);
+    d += n * sizeof *p->z;
+    memcpy(d, p->color, n * sizeof *p->color);
+    d += n * sizeof *p->color;
+    memcpy(d, p->X, n * sizeof *p->X);
+    d += n * sizeof *p->X;
+    memcpy(d, p->Y, n * sizeof *p->Y);
+    if (add_cmd(b, CMD_POLYGON, state, data, b0, b1,
+                PRIMITIVE_WORK + ((double)xmax - xmin) *
+                ((double)ymax - ymin) / (IGL_SUBPIXEL_ONE * IGL_SUBPIXEL_ONE)) < 0)
+        goto failed;
+    after_record(c, c->tiles);
+    return;
+failed:
+    record_failed(c, b, used, 0);
+    igl_raster_fill_polygon(t, m, p);
+}
+
+void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
+                    const struct igl_raster_mode *m,
+                    const float p0[2], double z0, const float c0[4],
+                    const float p1[2], double z1, const float c1[4],
+                    int width)
+{
+    struct igl_batch *b = recording(c, t);
+    size_t used, state, data, b0, b1;
+    struct line_data *l;
+    double lo, hi, margin = (double)(width > 1 ? width : 1) + 2.0;
+    if (!b) {
+        igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
+        return;
+    }
+    lo = p0[1] < p1[1] ? p0[1] : p1[1];
+    hi = p0[1] < p1[1] ? p1[1] : p0[1];
+    if (!band_range(t, lo - margin, hi + margin, &b0, &b1))
+        return;
+    used = b->used;
+    if (!(state = state_for(b, t, m)) ||
+        !(data = arena_take(b, sizeof *l)))
+        goto failed;
+    l = (struct line_data *)(b->arena + data);
+    memcpy(l->p0, p0, sizeof l->p0);
+    memcpy(l->p1, p1, sizeof l->p1);
+    memcpy(l->c0, c0, sizeof l->c0);
+    memcpy(l->c1, c1, sizeof l->c1);
+    l->z0 = z0;
+    l->z1 = z1;
+    l->width = width;
+    if (add_cmd(b, CMD_LINE, state, data, b0, b1,
+                PRIMITIVE_WORK + (hi - lo) * margin) < 0)
+        goto failed;
+    after_record(c, c->tiles);
+    return;
+failed:
+    record_failed(c, b, used, 0);
+    igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
+}
+
+void igl_tiles_point(struct igl_context *c, const struct igl_raster_target *t,
+                     const struct igl_raster_mode *m, const float p[2],
+                     double z, const float col[4])
+{
+    struct igl_batch *b = recording(c, t);
+    size_t used, state, data, b0, b1;
+    struct point_data *pt;
+    if (!b) {
+        igl_raster_point(t, m, p, z, col);
+        return;
+    }
+    if (!band_range(t, (double)p[1] - 2.0, (double)p[1] + 2.0, &b0, &b1))
+        return;
+    used = b->used;
+    if (!(state = state_for(b, t, m)) ||
+        !(data = arena_take(b, sizeof *pt)))
+        goto failed;
+    pt = (struct point_data *)(b->arena + data);
+    memcpy(pt->p, p, sizeof pt->p);
+    memcpy(pt->c, col, sizeof pt->c);
+    pt->z = z;
+    if (add_cmd(b, CMD_POINT, state, data, b0, b1, PRIMITIVE_WORK) < 0)
+        goto failed;
+    after_record(c, c->tiles);
+    return;
+failed:
+    record_failed(c, b, used, 0);
+    igl_raster_point(t, m, p, z, col);
+}
+
+void igl_tiles_fill(struct igl_context *c, const struct igl_raster_target *t,
+                    const struct igl_frame_fill *f)
+{
+    struct igl_batch *b = recording(c, t);
+    size_t used, state, data, b0, b1;
+    struct fill_data *fd;
+    if (!b) {
+        igl_frame_fill_rect(t, &t->clip, f);
+        return;
+    }
+    if (!band_range(t, t->clip.bottom, t->clip.top, &b0, &b1))
+        return;
+    used = b->used;
+    if (!(state = state_for(b, t, &f->m)) ||
+        !(data = arena_take(b, sizeof *fd)))
+        goto failed;
+    fd = (struct fill_data *)(b->arena + data);
+    fd->f = *f;
+    fd->f.m.pattern = NULL;
+    /* Clears cost little once a band is in cache: a primitive's worth
+     * each band, so a clear alone does not send a batch off. */
+    if (add_cmd(b, CMD_FILL, state, data, b0, b1,
+                PRIMITIVE_WORK * (double)(b1 - b0 + 1)) < 0)
+        goto failed;
+    after_record(c, c->tiles);
+    return;
+failed:
+    record_failed(c, b, used, 0);
+    igl_frame_fill_rect(t, &t->clip, f);
+}
+
+/* ---- drawing one band ------------------------------------------------- */
+
+/* Limits t to band's rows, r: the tile window (raster.h). */
+static int band_target(struct igl_raster_target *t, size_t band,
+                       struct igl_rect *r)
+{
+    long bottom = (long)band * BAND_ROWS, top = bottom + BAND_ROWS - 1;
+    *r = t->clip;
+    if (r->bottom < bottom)
+        r->bottom = (int)bottom;
+    if (r->top > top)
+        r->top = (int)top;
+    if (r->bottom > r->top)
+        return 0;
+#if TILE_WINDOW
+    t->tile = *r;
+#endif
+    return 1;
+}
+
+static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
+                     size_t band, struct igl_raster_work *work)
+{
+    const struct cmd_state *s =
+        (const struct cmd_state *)(b->arena + cm->state);
+    const char *d = b->arena + cm->data;
+    struct igl_raster_target t = s->t;
+    struct igl_raster_mode m = s->m;
+    struct igl_rect tile;
+    if (s->pattern)
+        m.pattern = (const unsigned short *)(b->arena + s->pattern);
+    t.work = work;
+    if (!band_target(&t, band, &tile))
+        return;
+    switch (cm->kind) {
+    case CMD_POLYGON: {
+        struct igl_raster_polygon p;
+        size_t n = (size_t)((const struct polygon_data *)d)->n;
+        d += sizeof(struct polygon_data);
+        p.n = (int)n;
+        p.z = (const double *)d;
+        d += n * sizeof *p.z;
+        p.color = (const float (*)[4])d;
+        d += n * sizeof *p.color;
+        p.X = (const int32_t *)d;
+        d += n * sizeof *p.X;
+        p.Y = (const int32_t *)d;
+        igl_raster_fill_polygon(&t, &m, &p);
+        break;
+    }
+    case CMD_LINE: {
+        const struct line_data *l = (const struct line_data *)d;
+        igl_raster_line(&t, &m, l->p0, l->z0, l->c0, l->p1, l->z1, l->c1,
+                        l->width);
+        break;
+    }
+    case CMD_POINT: {
+        const struct point_data *pt = (const struct point_data *)d;
+        igl_raster_point(&t, &m, pt->p, pt->z, pt->c);
+        break;
+    }
+    default: {
+        struct igl_frame_fill f = ((const struct fill_data *)d)->f;
+        f.m = m;
+        igl_frame_fill_rect(&t, &tile, &f);
+        break;
+    }
+    }
+}
+
+void igl_batch_draw_band(const struct igl_batch *b, size_t band,
+                         struct igl_raster_work *work)
+{
+    const struct igl_band *bd = &b->bands[band];
+    const struct igl_cmd *cmds = b->cmds;
+    for (size_t i = 0; i < bd->n; i++)
+        draw_cmd(b, &cmds[bd->cmd[i]], band, work);
+}
+
+void igl_batch_clear(struct igl_batch *b)
+{
+    batch_reset(b);
+}

@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tiles_int.h - what the recording side (tiles.c) and the worker pool
+ * (tiles_pool.c) of parallel rasterization share.
+ */
+#ifndef IGL_TILES_INT_H
+#define IGL_TILES_INT_H
+
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <sys/types.h>
+
+#include "tiles.h"
+
+/* One recorded primitive: its kind and where its state and data lie in
+ * the batch's arena. */
+struct igl_cmd {
+    int kind;
+    size_t state, data;
+};
+
+/* The commands reaching one band, in drawing order. */
+struct igl_band {
+    uint32_t *cmd;
+    size_t n, cap;
+};
+
+struct igl_batch {
+    char *arena;
+    size_t used, arena_cap;
+    struct igl_cmd *cmds;
+    size_t ncmds, cmds_cap;
+    struct igl_band *bands;
+    size_t nbands, bands_cap;
+    int width, height;          /* the largest framebuffer drawn into */
+    size_t last_state;          /* arena offset, for reuse */
+    double work;                /* estimated pixels touched */
+};
+
+struct igl_tiles {
+    struct igl_context *c;
+    int threads;                /* rasterizing threads; 1 draws at once */
+    struct igl_batch batch[2];
+    struct igl_batch *rec;      /* the one being recorded */
+
+    /* the pool: lock guards everything below but busy, a hint read
+     * without it */
+    pthread_mutex_t lock;
+    pthread_cond_t wake;        /* a batch for the workers, or quit */
+    pthread_cond_t done;        /* the running batch is drawn */
+    pthread_t *workers;
+    int nworkers;
+    int quit;
+    struct igl_batch *running;  /* NULL when idle */
+    size_t next_band, bands_left;
+    atomic_int busy;
+};
+
+/* The context's tiles, created on first use (NULL when memory runs
+ * out: then everything is drawn at once). */
+struct igl_tiles *igl_tiles_get(struct igl_context *c);
+
+/* Whether a batch is being drawn (a hint: it may end any moment). */
+int igl_pool_busy(struct igl_tiles *tl);
+
+/* Hands the recording batch to the pool, after waiting for the one it
+ * draws; recording goes on in the other batch. */
+void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl);
+
+void igl_batch_draw_band(const struct igl_batch *b, size_t band,
+                         struct igl_raster_work *work);
+void igl_batch_clear(struct igl_batch *b);
+void igl_batch_free(struct igl_batch *b);
+
+#endif

@@ -1,0 +1,334 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * test_threads.c - drawing threads: IRISGL_THREADS and
+ * irisgl_set_threads/irisgl_get_threads, every readback and direct
+ * framebuffer access seeing all the drawing before it, drawing order
+ * across polygons, pixel writes and clears, a long run of primitives
+ * (the queue is bounded, nothing is lost), fork, and random scenes of
+ * every primitive kind and mode drawn bit-identically at 1, 2 and 3
+ * threads.
+ */
+#include "harness.h"
+#include "irisgl.h"
+#include "pixtest.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static void threads_setting(void)
+{
+    long warned = irisgl_warning_count();
+    /* main() set IRISGL_THREADS=3 before the first call */
+    CHECK(irisgl_get_threads() == 3, "IRISGL_THREADS=3 gave %d threads",
+          irisgl_get_threads());
+    irisgl_set_threads(1);
+    CHECK(irisgl_get_threads() == 1, "set 1, got %d", irisgl_get_threads());
+    irisgl_set_threads(0);
+    CHECK(irisgl_get_threads() == 1, "0 threads was not ignored");
+    CHECK(irisgl_warning_count() > warned, "0 threads did not warn");
+    irisgl_set_threads(2);
+    CHECK(irisgl_get_threads() == 2, "set 2, got %d", irisgl_get_threads());
+    irisgl_set_threads(3);
+}
+
+/* A flat rectangle covering the pixels x0..x1, y0..y1: its edges lie on
+ * pixel boundaries (the default ortho2 puts user x on pixel centre x). */
+static void box(int x0, int y0, int x1, int y1, unsigned long rgba)
+{
+    float v[4][2] = { { x0 - 0.5f, y0 - 0.5f }, { x1 + 0.5f, y0 - 0.5f },
+                      { x1 + 0.5f, y1 + 0.5f }, { x0 - 0.5f, y1 + 0.5f } };
+    cpack(rgba);
+    bgnpolygon();
+    for (int i = 0; i < 4; i++)
+        v2f(v[i]);
+    endpolygon();
+}
+
+static unsigned long read_one(int x, int y)
+{
+    unsigned long v = 0;
+    lrectread((Screencoord)x, (Screencoord)y, (Screencoord)x,
+              (Screencoord)y, &v);
+    return v & 0xffffffffUL;
+}
+
+/* Whether the w x h window, read back with lrectread, shows colour in
+ * the box x0..x1, y0..y1 and background elsewhere. */
+static long box_errors(int w, int h, int x0, int y0, int x1, int y1,
+                       unsigned long colour, unsigned long background)
+{
+    unsigned long *px = malloc((size_t)w * (size_t)h * sizeof *px);
+    long bad = 0;
+    if (!px)
+        return -1;
+    lrectread(0, 0, (Screencoord)(w - 1), (Screencoord)(h - 1), px);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            int in = x >= x0 && x <= x1 && y >= y0 && y <= y1;
+            bad += (px[(size_t)y * (size_t)w + (size_t)x] & 0xffffffffUL) !=
+                   (in ? colour : background);
+        }
+    free(px);
+    return bad;
+}
+
+static void readback_sees_drawing(void)
+{
+    long gid = pt_window(300, 200, 0);
+    cpack(0xff102030);
+    clear();
+    box(10, 20, 109, 179, 0xff00ff00);
+    /* lrectread right after drawing, with no flush between */
+    CHECK(box_errors(300, 200, 10, 20, 109, 179, 0xff00ff00, 0xff102030) == 0,
+          "lrectread missed drawing");
+    cpack(0xff000080);
+    clear();
+    CHECK(read_one(50, 50) == 0xff000080, "lrectread missed a clear");
+    box(0, 0, 299, 199, 0xffffffff);
+    CHECK(pt_pixels()[199 * 300 + 299] == 0xffffffff,
+          "irisgl_get_framebuffer missed drawing");
+    winclose(gid);
+}
+
+/* Polygons, pixel writes, clears and z clears land in the order given. */
+static void order_across_kinds(void)
+{
+    unsigned long patch[20 * 10];
+    long gid = pt_window(200, 150, 0);
+    for (int i = 0; i < 20 * 10; i++)
+        patch[i] = 0xff0000ff;
+    cpack(0xff000000);
+    clear();
+    box(0, 0, 199, 149, 0xff00ff00);        /* everything green */
+    lrectwrite(30, 40, 49, 49, patch);      /* a red patch on it */
+    box(40, 0, 59, 149, 0xffff0000);        /* a blue band over both */
+    CHECK(read_one(35, 45) == 0xff0000ff, "patch lost: %#lx",
+          read_one(35, 45));
+    CHECK(read_one(45, 45) == 0xffff0000, "band under the patch");
+    CHECK(read_one(100, 100) == 0xff00ff00, "green lost");
+    /* z: a near box, a z clear, then a far box wins */
+    zbuffer(TRUE);
+    lsetdepth(0, 0x7fffff);
+    zclear();
+    ortho(-0.5, 199.5, -0.5, 149.5, -1, 1);
+    cpack(0xff808080);
+    bgnpolygon();
+    {
+        float v[4][3] = { { 9.5f, 9.5f, 0.9f }, { 69.5f, 9.5f, 0.9f },
+                          { 69.5f, 69.5f, 0.9f }, { 9.5f, 69.5f, 0.9f } };
+        for (int i = 0; i < 4; i++)
+            v3f(v[i]);
+    }
+    endpolygon();
+    zclear();
+    cpack(0xff404040);
+    bgnpolygon();
+    {
+        float v[4][3] = { { 9.5f, 9.5f, -0.9f }, { 69.5f, 9.5f, -0.9f },
+                          { 69.5f, 69.5f, -0.9f }, { 9.5f, 69.5f, -0.9f } };
+        for (int i = 0; i < 4; i++)
+            v3f(v[i]);
+    }
+    endpolygon();
+    CHECK(read_one(20, 20) == 0xff404040, "the z clear between was lost: %#lx",
+          read_one(20, 20));
+    zbuffer(FALSE);
+    winclose(gid);
+}
+
+/* Far more primitives than a batch holds: 300,000 points over a 400 x 300
+ * window, each pixel ending with the colour of the last point on it. */
+static void long_run_loses_nothing(void)
+{
+    enum { W = 400, H = 300, N = 300000 };
+    long gid = pt_window(W, H, 0);
+    unsigned *want = calloc((size_t)W * H, sizeof *want);
+    unsigned *got;
+    long bad = 0;
+    if (!want)
+        return;
+    cpack(0);
+    clear();
+    bgnpoint();
+    for (long i = 0; i < N; i++) {
+        long p = (i * 7919) % ((long)W * H);
+        float v[2] = { (float)(p % W), (float)(p / W) };
+        unsigned c = 0xff000000u | (unsigned)(i * 2654435761u >> 8);
+        cpack(c);
+        v2f(v);
+        want[p] = c;
+    }
+    endpoint();
+    got = pt_pixels();
+    for (long i = 0; i < (long)W * H; i++)
+        bad += got[i] != want[i];
+    CHECK(bad == 0, "%ld of %d pixels wrong after %d points", bad, W * H, N);
+    free(want);
+    winclose(gid);
+}
+
+/* A child forked while threads draw draws and reads on its own. */
+static void fork_child_draws(void)
+{
+    long gid = pt_window(120, 90, 0);
+    pid_t pid;
+    int status = 0;
+    cpack(0xff000000);
+    clear();
+    box(0, 0, 59, 89, 0xff00ffff);
+    fflush(NULL);
+    pid = fork();
+    if (pid == 0) {
+        box(60, 0, 119, 89, 0xffff00ff);
+        _exit(read_one(10, 10) == 0xff00ffff && read_one(100, 10) ==
+              0xffff00ff ? 0 : 1);
+    }
+    CHECK(pid > 0, "fork failed");
+    if (pid > 0) {
+        waitpid(pid, &status, 0);
+        CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+              "the child did not see its drawing (status %d)", status);
+    }
+    CHECK(read_one(100, 10) == 0xff000000, "the child's drawing reached us");
+    box(60, 0, 119, 89, 0xffffff00);
+    CHECK(read_one(100, 10) == 0xffffff00, "drawing after fork lost");
+    winclose(gid);
+}
+
+/* ---- random scenes at 1, 2 and 3 threads ------------------------------ */
+
+static float rnd(pt_rng *r, double lo, double hi)
+{
+    return (float)pt_uniform(r, lo, hi);
+}
+
+static void random_colour(pt_rng *r)
+{
+    float c[3] = { rnd(r, 0, 1), rnd(r, 0, 1), rnd(r, 0, 1) };
+    c3f(c);
+}
+
+/* Every primitive kind and many modes, positions reaching past the
+ * window; the same sequence for a seed. */
+static void random_scene(uint64_t seed, int w, int h)
+{
+    pt_rng r;
+    unsigned short pat[16];
+    pt_seed(&r, seed);
+    for (int i = 0; i < 16; i++)
+        pat[i] = (unsigned short)pt_next(&r);
+    defpattern(1, 16, pat);
+    deflinestyle(1, 0xf0f3);
+    cpack(0xff203040);
+    clear();
+    zbuffer(TRUE);
+    zclear();
+    ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
+    for (int k = 0; k < 400; k++) {
+        long what = pt_below(&r, 16);
+        double s = pt_below(&r, 4) == 0 ? w * 1.5 : 30;
+        double cx = pt_uniform(&r, -20, w + 20), cy = pt_uniform(&r, -20, h + 20);
+        shademodel(pt_below(&r, 2) ? GOURAUD : FLAT);
+        if (what < 8) {
+            int n = 3 + (int)pt_below(&r, 4);
+            setpattern(pt_below(&r, 6) == 0 ? 1 : 0);
+            bgnpolygon();
+            for (int i = 0; i < n; i++) {
+                float v[3] = { rnd(&r, cx - s, cx + s), rnd(&r, cy - s, cy + s),
+                               rnd(&r, -1, 1) };
+                random_colour(&r);
+                v3f(v);
+            }
+            endpolygon();
+            setpattern(0);
+        } else if (what < 12) {
+            linewidth((short)(1 + pt_below(&r, 3)));
+            setlinestyle(pt_below(&r, 3) == 0 ? 1 : 0);
+            bgnline();
+            for (int i = 0; i < 3; i++) {
+                float v[3] = { rnd(&r, cx - s, cx + s), rnd(&r, cy - s, cy + s),
+                               rnd(&r, -1, 1) };
+                random_colour(&r);
+                v3f(v);
+            }
+            endline();
+            setlinestyle(0);
+            linewidth(1);
+        } else if (what < 14) {
+            pntsize((short)(1 + pt_below(&r, 3)));
+            bgnpoint();
+            for (int i = 0; i < 20; i++) {
+                float v[3] = { rnd(&r, cx - 20, cx + 20),
+                               rnd(&r, cy - 20, cy + 20), rnd(&r, -1, 1) };
+                random_colour(&r);
+                v3f(v);
+            }
+            endpoint();
+            pntsize(1);
+        } else if (what == 14) {
+            wmpack(pt_below(&r, 2) ? 0xffffffff : 0xff00ff00);
+            setpattern(pt_below(&r, 2));
+            random_colour(&r);
+            clear();
+            setpattern(0);
+            wmpack(0xffffffff);
+        } else {
+            zfunction(pt_below(&r, 2) ? ZF_LEQUAL : ZF_GREATER);
+            if (pt_below(&r, 4) == 0)
+                zclear();
+        }
+    }
+    zfunction(ZF_LEQUAL);
+    zbuffer(FALSE);
+}
+
+static void random_scenes_same_at_1_2_3_threads(void)
+{
+    const int sizes[3][2] = { { 257, 263 }, { 640, 97 }, { 33, 700 } };
+    for (int s = 0; s < 3; s++) {
+        int w = sizes[s][0], h = sizes[s][1];
+        unsigned *px1 = NULL;
+        int *z1 = NULL;
+        for (int n = 1; n <= 3; n++) {
+            long gid;
+            irisgl_set_threads(n);
+            gid = pt_window(w, h, 0);
+            random_scene(0x5eed + (uint64_t)s, w, h);
+            if (n == 1) {
+                long drawn = 0;
+                px1 = pt_copy_pixels();
+                z1 = pt_copy_z();
+                for (long i = 0; px1 && i < (long)w * h; i++)
+                    drawn += px1[i] != 0xff203040u;
+                CHECK(drawn > (long)w * h / 2, "%dx%d: only %ld pixels drawn",
+                      w, h, drawn);
+            } else if (px1 && z1) {
+                size_t np = (size_t)w * (size_t)h;
+                CHECK(memcmp(px1, pt_pixels(), np * sizeof *px1) == 0,
+                      "%dx%d: colour at %d threads differs from 1", w, h, n);
+                CHECK(memcmp(z1, pt_zbuf(), np * sizeof *z1) == 0,
+                      "%dx%d: z at %d threads differs from 1", w, h, n);
+            }
+            winclose(gid);
+        }
+        free(px1);
+        free(z1);
+    }
+    irisgl_set_threads(3);
+}
+
+int main(void)
+{
+    setenv("IRISGL_THREADS", "3", 1);
+    setenv("IRISGL_QUIET", "1", 1);
+    TEST_RUN(threads_setting);
+    TEST_RUN(readback_sees_drawing);
+    TEST_RUN(order_across_kinds);
+    TEST_RUN(long_run_loses_nothing);
+    TEST_RUN(fork_child_draws);
+    TEST_RUN(random_scenes_same_at_1_2_3_threads);
+    return test_finish();
+}
