@@ -84,6 +84,16 @@ static int clip_rect(const struct igl_window *w, struct igl_rect *r)
     return r->left <= r->right && r->bottom <= r->top;
 }
 
+/* The clip rectangle, and a tile window that is all of it: the whole
+ * primitive is drawn. */
+static int untiled(struct igl_window *w, struct igl_raster_target *t)
+{
+    if (!clip_rect(w, &t->clip))
+        return 0;
+    t->tile = t->clip;
+    return 1;
+}
+
 int igl_frame_target(struct igl_context *c, struct igl_window *w,
                      struct igl_raster_target *t)
 {
@@ -105,7 +115,7 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
         t->z = w->fb.z;
         t->width = w->fb.width;
         t->height = w->fb.height;
-        return clip_rect(w, &t->clip);
+        return untiled(w, t);
     }
     if (w->st.draw_back && back_buffer(w))
         t->color[k++] = back_buffer(w);
@@ -116,7 +126,7 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     t->z = w->fb.z;
     t->width = w->fb.width;
     t->height = w->fb.height;
-    return k > 0 && clip_rect(w, &t->clip);
+    return k > 0 && untiled(w, t);
 }
 
 /* Fills the rectangle [x0, x0+n) x [y0, y1] of a w-wide buffer with one

@@ -173,6 +173,19 @@ static inline uint32_t combine(const struct igl_raster_mode *m, uint32_t v,
     return m->index ? v & m->planes : v;
 }
 
+/* The pixels a primitive may write: the clip rectangle cut by the tile
+ * window; 0 when that leaves none.  Only writes are cut: every start
+ * value is still taken at the clip rectangle's edge. */
+static int write_window(const struct igl_raster_target *t, struct igl_rect *w)
+{
+    w->left = t->tile.left > t->clip.left ? t->tile.left : t->clip.left;
+    w->right = t->tile.right < t->clip.right ? t->tile.right : t->clip.right;
+    w->bottom = t->tile.bottom > t->clip.bottom ? t->tile.bottom
+                                                : t->clip.bottom;
+    w->top = t->tile.top < t->clip.top ? t->tile.top : t->clip.top;
+    return w->left <= w->right && w->bottom <= w->top;
+}
+
 /* One fragment through the z test, blending and every draw buffer. */
 static void fragment(const struct igl_raster_target *t,
                      const struct igl_raster_mode *m, size_t index,
@@ -401,6 +414,7 @@ struct fill {
     struct channels ch;
     uint32_t flat_rgba;
     span_loop loop;
+    struct igl_rect win;        /* the pixels it may write (write_window) */
 };
 
 #define SPAN_LOOP(name, flat, zmode)                                        \
@@ -423,8 +437,9 @@ static void span_any(const struct fill *f, size_t base, int n,
     span_general(f->t, f->m, base, n, s, f->flat_rgba);
 }
 
-static void fill_init(struct fill *f, const struct igl_raster_target *t,
-                      const struct igl_raster_mode *m)
+/* Returns 0 when the primitive may write no pixel. */
+static int fill_init(struct fill *f, const struct igl_raster_target *t,
+                     const struct igl_raster_mode *m)
 {
     int flat = m->flat;
     f->t = t;
@@ -442,6 +457,7 @@ static void fill_init(struct fill *f, const struct igl_raster_target *t,
         f->loop = flat ? span_flat_less : span_gouraud_less;
     else
         f->loop = span_any;
+    return write_window(t, &f->win);
 }
 
 /* ---- edges ----------------------------------------------------------- */
@@ -550,9 +566,11 @@ static inline double crossing(const struct edge *e)
 }
 
 /* Fills the part of row j between the crossings of l and r.  Colour and
- * z start at the first pixel centre and step by their gradient along the
- * span; a step is rounded towards zero, so the last pixel never passes
- * the value at the right crossing. */
+ * z start at the first pixel centre inside the clip rectangle and step by
+ * their gradient along the span; a step is rounded towards zero, so the
+ * last pixel never passes the value at the right crossing.  A span that
+ * starts left of the tile window has its start advanced by whole steps,
+ * which is exactly where the span loops would have brought it. */
 static void fill_between(const struct fill *f, int j, const struct edge *l,
                          const struct edge *r, int inclusive)
 {
@@ -564,9 +582,9 @@ static void fill_between(const struct fill *f, int j, const struct edge *l,
     struct span s;
     if (i0 < t->clip.left)
         i0 = t->clip.left;
-    if (i1 > (int64_t)t->clip.right + 1)
-        i1 = (int64_t)t->clip.right + 1;
-    if (i1 <= i0)
+    if (i1 > (int64_t)f->win.right + 1)
+        i1 = (int64_t)f->win.right + 1;
+    if (i1 <= i0 || i1 <= f->win.left)
         return;
     xl = crossing(l);
     width = crossing(r) - xl;
@@ -586,6 +604,13 @@ static void fill_between(const struct fill *f, int j, const struct edge *l,
             s.c[k] = color_fixed(l->c[k] + u0 * d, f->ch.scale);
             s.dc[k] = (int64_t)(d * (f->ch.scale * 65536.0 * per_pixel));
         }
+    }
+    if (i0 < f->win.left) {
+        int64_t skip = f->win.left - i0;
+        for (int k = 0; k < 4; k++)
+            s.c[k] += skip * s.dc[k];
+        s.z += skip * s.dz;
+        i0 = f->win.left;
     }
     f->loop(f, (size_t)j * (size_t)t->width + (size_t)i0, (int)(i1 - i0), &s);
 }
@@ -642,7 +667,8 @@ struct chain {
 };
 
 /* Moves to the chain's next edge that crosses a row inside the clip
- * rectangle, brought to row j at the earliest; 0 at the top. */
+ * rectangle at or above row j, brought to row j at the earliest (stepped
+ * row by row from its first row, as drawing would have); 0 at the top. */
 static int chain_next(struct chain *ch, int j, int inclusive,
                       const struct igl_rect *clip)
 {
@@ -651,7 +677,8 @@ static int chain_next(struct chain *ch, int j, int inclusive,
         int a = ch->at, b = (a + ch->step + p->n) % p->n;
         ch->at = b;
         if (p->Y[b] == p->Y[a] ||
-            !setup_edge(&ch->e, p, a, b, inclusive, clip, ch->ch))
+            !setup_edge(&ch->e, p, a, b, inclusive, clip, ch->ch) ||
+            ch->e.j1 < j)
             continue;
         /* Inclusive edges share the row of their common vertex. */
         while (ch->e.j0 < j && ch->e.j0 <= ch->e.j1) {
@@ -665,11 +692,13 @@ static int chain_next(struct chain *ch, int j, int inclusive,
 }
 
 /* Scan converts a polygon every row of which crosses its boundary twice:
- * no edge table or sorting, just the two chains. */
+ * no edge table or sorting, just the two chains, from the window's first
+ * row to its last. */
 static void fill_monotone(const struct fill *f,
                           const struct igl_raster_polygon *p, int inclusive)
 {
     const struct igl_rect *clip = &f->t->clip;
+    int first = f->win.bottom, last = f->win.top;
     struct chain a, b;
     int lowest = 0;
     int32_t ymax = p->Y[0];
@@ -685,10 +714,10 @@ static void fill_monotone(const struct fill *f,
     a.step = 1;
     b.step = -1;
     a.ymax = b.ymax = ymax;
-    if (!chain_next(&a, clip->bottom, inclusive, clip) ||
-        !chain_next(&b, clip->bottom, inclusive, clip))
+    if (!chain_next(&a, first, inclusive, clip) ||
+        !chain_next(&b, first, inclusive, clip))
         return;
-    for (int j = a.e.j0 > b.e.j0 ? a.e.j0 : b.e.j0; j <= clip->top; j++) {
+    for (int j = a.e.j0 > b.e.j0 ? a.e.j0 : b.e.j0; j <= last; j++) {
         while (a.e.j1 < j)
             if (!chain_next(&a, j, inclusive, clip))
                 return;
@@ -813,7 +842,10 @@ static int same_colors(const struct igl_raster_polygon *p)
 }
 
 /* The general scan conversion: an edge table sorted by first row and an
- * active edge list, filled even-odd (or min to max when inclusive). */
+ * active edge list, filled even-odd (or min to max when inclusive).  Rows
+ * below the window are walked without filling: the active list's order
+ * between equal crossings depends on the rows before, so it is kept as
+ * drawing the whole polygon would keep it. */
 static void fill_table(const struct fill *f, const struct igl_raster_polygon *p,
                        int inclusive)
 {
@@ -846,7 +878,8 @@ static void fill_table(const struct fill *f, const struct igl_raster_polygon *p,
         qsort(edges, (size_t)nedges, sizeof *edges, compare_start);
     else
         sort_by_start(edges, nedges);
-    for (int j = edges[0].j0; next < nedges || nactive > 0; j++) {
+    for (int j = edges[0].j0; (next < nedges || nactive > 0) &&
+                              j <= f->win.top; j++) {
         int keep = 0, nfresh = 0;
         for (int k = 0; k < nactive; k++)
             if (active[k]->j1 >= j)
@@ -865,9 +898,9 @@ static void fill_table(const struct fill *f, const struct igl_raster_polygon *p,
                 j = edges[next].j0 - 1;
             continue;
         }
-        if (inclusive)
+        if (j >= f->win.bottom && inclusive)
             fill_between(f, j, active[0], active[nactive - 1], 1);
-        else
+        else if (j >= f->win.bottom)
             for (int k = 0; k + 1 < nactive; k += 2)
                 fill_between(f, j, active[k], active[k + 1], 0);
         for (int k = 0; k < nactive; k++)
@@ -896,7 +929,8 @@ void igl_raster_fill_polygon(const struct igl_raster_target *t,
         memcpy(flat.flat_color, p->color[0], sizeof flat.flat_color);
         m = &flat;
     }
-    fill_init(&f, t, m);
+    if (!fill_init(&f, t, m))
+        return;
     if (turns == 2)
         fill_monotone(&f, p, inclusive);
     else
@@ -905,18 +939,19 @@ void igl_raster_fill_polygon(const struct igl_raster_target *t,
 
 /* ---- lines and points ------------------------------------------------- */
 
-static int inside_clip(const struct igl_raster_target *t, int64_t x, int64_t y)
+static int inside(const struct igl_rect *r, int64_t x, int64_t y)
 {
-    return x >= t->clip.left && x <= t->clip.right && y >= t->clip.bottom &&
-           y <= t->clip.top;
+    return x >= r->left && x <= r->right && y >= r->bottom && y <= r->top;
 }
 
+/* One pixel of a line or point, when it lies in the write window win. */
 static void plot(const struct igl_raster_target *t,
                  const struct igl_raster_mode *m, const struct channels *ch,
-                 int64_t x, int64_t y, double z, const double c[4])
+                 const struct igl_rect *win, int64_t x, int64_t y, double z,
+                 const double c[4])
 {
     float cf[4] = { (float)c[0], (float)c[1], (float)c[2], (float)c[3] };
-    if (!inside_clip(t, x, y))
+    if (!inside(win, x, y))
         return;
     fragment(t, m, (size_t)y * (size_t)t->width + (size_t)x,
              (int32_t)(z_fixed(depth(z)) >> 8),
@@ -980,6 +1015,27 @@ static int clip_segment(const struct igl_raster_target *t, double p[2][2],
     return 1;
 }
 
+/* Whether the pixels of the walk from (x0, y0) to (x1, y1), widened along
+ * the minor axis, can meet the window: the walk stays inside the box of
+ * its two ends. */
+static int line_meets(const struct igl_rect *win, int64_t x0, int64_t y0,
+                      int64_t x1, int64_t y1, int xmajor, int width)
+{
+    int64_t lo = -(int64_t)((width - 1) / 2);
+    int64_t hi = lo + (width > 1 ? width - 1 : 0);
+    int64_t xl = x0 < x1 ? x0 : x1, xh = x0 < x1 ? x1 : x0;
+    int64_t yl = y0 < y1 ? y0 : y1, yh = y0 < y1 ? y1 : y0;
+    if (xmajor) {
+        yl += lo;
+        yh += hi;
+    } else {
+        xl += lo;
+        xh += hi;
+    }
+    return xh >= win->left && xl <= win->right && yh >= win->bottom &&
+           yl <= win->top;
+}
+
 void igl_raster_line(const struct igl_raster_target *t,
                      const struct igl_raster_mode *m,
                      const float p0[2], double z0, const float c0[4],
@@ -991,9 +1047,11 @@ void igl_raster_line(const struct igl_raster_target *t,
     double c[2][4] = { { c0[0], c0[1], c0[2], c0[3] },
                        { c1[0], c1[1], c1[2], c1[3] } };
     struct channels ch;
+    struct igl_rect win;
     int64_t first;
     if (!isfinite(z0) || !isfinite(z1) || !isfinite(p0[0]) ||
-        !isfinite(p0[1]) || !clip_segment(t, p, z, c))
+        !isfinite(p0[1]) || !write_window(t, &win) ||
+        !clip_segment(t, p, z, c))
         return;
     channels_init(&ch, m);
     int64_t x0 = pixel_of(p[0][0]), y0 = pixel_of(p[0][1]);
@@ -1002,6 +1060,8 @@ void igl_raster_line(const struct igl_raster_target *t,
     int64_t adx = dx < 0 ? -dx : dx, ady = dy < 0 ? -dy : dy;
     int64_t steps = adx > ady ? adx : ady;
     int xmajor = adx >= ady;
+    if (!line_meets(&win, x0, y0, x1, y1, xmajor, width))
+        return;
     /* The line style counts pixels from the segment's own first pixel,
      * before clipping cut it. */
     if (m->lsrepeat > 0) {
@@ -1031,7 +1091,7 @@ void igl_raster_line(const struct igl_raster_target *t,
             cc[q] = c[0][q] + u * (c[1][q] - c[0][q]);
         for (int w = 0; w < width; w++) {
             int64_t off = w - (width - 1) / 2;
-            plot(t, m, &ch, xmajor ? x : x + off, xmajor ? y + off : y,
+            plot(t, m, &ch, &win, xmajor ? x : x + off, xmajor ? y + off : y,
                  z[0] + u * (z[1] - z[0]), cc);
         }
     }
@@ -1043,9 +1103,10 @@ void igl_raster_point(const struct igl_raster_target *t,
 {
     double cd[4] = { c[0], c[1], c[2], c[3] };
     struct channels ch;
+    struct igl_rect win;
     if (!isfinite(p[0]) || !isfinite(p[1]) || !isfinite(z) ||
-        fabs(p[0]) > 1e9 || fabs(p[1]) > 1e9)
+        fabs(p[0]) > 1e9 || fabs(p[1]) > 1e9 || !write_window(t, &win))
         return;
     channels_init(&ch, m);
-    plot(t, m, &ch, pixel_of(p[0]), pixel_of(p[1]), z, cd);
+    plot(t, m, &ch, &win, pixel_of(p[0]), pixel_of(p[1]), z, cd);
 }

@@ -23,6 +23,12 @@ struct igl_raster_target {
     int width, height;
     struct igl_rect clip;       /* inclusive pixel rectangle, inside the
                                    framebuffer */
+    /* The tile window: only pixels inside both clip and tile are written.
+     * clip alone decides where edges and spans start their interpolation,
+     * so a pixel inside the tile gets exactly the colour, depth and
+     * stipple phase it gets with tile == clip (the untiled draw), which
+     * is what every target builder sets (igl_frame_target). */
+    struct igl_rect tile;
 };
 
 /* How fragments are made.  Build it with igl_frame_mode (frame.h), which

@@ -196,6 +196,7 @@ void pt_target_init(pt_target *pt, int w, int h)
     pt->t.clip.right = w - 1;
     pt->t.clip.bottom = 0;
     pt->t.clip.top = h - 1;
+    pt->t.tile = pt->t.clip;
 }
 
 void pt_target_clear(pt_target *pt)
