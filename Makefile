@@ -64,12 +64,15 @@ STD       := -std=c11
 # includes (read back at the end of this file), so a changed header
 # rebuilds exactly what includes it.
 DEPFLAGS  := -MMD -MP
-ALL_CPPFLAGS := -Iinclude -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) $(CPPFLAGS)
+# lib/base (the shared helper kit, see its block below) is on every
+# include path: the library, tools, tests and benches include "base.h".
+ALL_CPPFLAGS := -Iinclude -Ilib/base -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) \
+                $(CPPFLAGS)
 ALL_CFLAGS   := $(STD) $(WARN) $(SANFLAGS) $(CFLAGS)
 ALL_LDFLAGS  := $(SANFLAGS) $(LDFLAGS)
 LIB_LIBS     := $(PNG_LIBS) $(EXR_LIBS) -lm
 
-LIB_SRC := $(wildcard lib/*.c)
+LIB_SRC := $(wildcard lib/*.c lib/base/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
 LIB_PIC := $(LIB_SRC:lib/%.c=$(BUILD)/pic/%.o)
 LIB_A   := $(BUILD)/libirisgl.a
@@ -101,12 +104,14 @@ tools: $(CMD_BIN)
 
 # --- the library ----------------------------------------------------------
 
-$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def) include/irisgl.h
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/base/*.h) \
+        include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -c $< -o $@
 
-$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def) include/irisgl.h
+$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/base/*.h) \
+        include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -fPIC -c $< -o $@
@@ -121,6 +126,22 @@ $(LIB_SO): $(LIB_PIC)
 $(BUILD)/libirisgl.so: $(LIB_SO)
 	ln -sf libirisgl.so.$(VERSION) $(BUILD)/$(SONAME)
 	ln -sf $(SONAME) $@
+
+# --- the base kit (lib/base/) ----------------------------------------------
+# igl_grow, igl_strdup, igl_format_at (base.h) and vec.h: one source for
+# the library and every tool, test and bench.  Its objects are part of
+# libirisgl.a and libirisgl.so (hidden there, like every igl_ name), and
+# also make up $(BUILD)/libiglbase.a for a program that links the shared
+# library or no library at all.
+BASE_SRC := $(wildcard lib/base/*.c)
+BASE_A   := $(BUILD)/libiglbase.a
+
+$(BASE_A): $(BASE_SRC:lib/%.c=$(BUILD)/lib/%.o)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+lib: $(BASE_A)
+# --- end of the base kit ------------------------------------------------------
 
 # --- tools ----------------------------------------------------------------
 

@@ -60,8 +60,10 @@ static int seen_before(struct igl_context *c, const char *call,
         if (fmt ? w->what == fmt : (w->text && strcmp(w->text, text) == 0))
             return 1;
     }
-    if (igl_grow((void **)&c->warnings_seen, &c->warnings_cap,
-                    (size_t)c->nwarnings_seen + 1, sizeof *c->warnings_seen) == 0) {
+    w = igl_grow(c->warnings_seen, &c->warnings_cap,
+                 (size_t)c->nwarnings_seen + 1, sizeof *c->warnings_seen);
+    if (w) {
+        c->warnings_seen = w;
         w = &c->warnings_seen[c->nwarnings_seen];
         w->call = call;
         w->what = fmt;
@@ -112,29 +114,6 @@ void igl_warn_text(struct igl_context *c, const char *call, const char *text)
         return;
     snprintf(msg, sizeof msg, "irisgl: %s: %s", call, text);
     emit(c, msg);
-}
-
-int igl_grow(void **array, size_t *cap, size_t need, size_t elem)
-{
-    size_t ncap;
-    void *p;
-
-    if (need <= *cap)
-        return 0;
-    ncap = *cap ? *cap : 16;
-    while (ncap < need) {
-        if (ncap > SIZE_MAX / 2)
-            return -1;
-        ncap *= 2;
-    }
-    if (elem && ncap > SIZE_MAX / elem)
-        return -1;
-    p = realloc(*array, ncap * elem);
-    if (!p)
-        return -1;
-    *array = p;
-    *cap = ncap;
-    return 0;
 }
 
 int igl_env_long(struct igl_context *c, const char *name, long min, long max,

@@ -15,7 +15,7 @@
 #include <stdint.h>
 
 #include "clip.h"
-#include "grow.h"
+#include "base.h"
 #include "input.h"
 #include "irisgl.h"
 #include "menu.h"

@@ -73,12 +73,13 @@ void defcursor(short n, const unsigned short curs[])
         return;
     }
     if (!(g = find_glyph(c, n))) {
-        if (igl_grow((void **)&c->cursors.glyphs, &c->cursors.glyphs_cap,
-                     (size_t)c->cursors.nglyphs + 1,
-                     sizeof *c->cursors.glyphs) < 0) {
+        g = igl_grow(c->cursors.glyphs, &c->cursors.glyphs_cap,
+                     (size_t)c->cursors.nglyphs + 1, sizeof *g);
+        if (!g) {
             igl_warn(c, "defcursor", "out of memory (ignored)");
             return;
         }
+        c->cursors.glyphs = g;
         g = &c->cursors.glyphs[c->cursors.nglyphs++];
     }
     memset(g, 0, sizeof *g);

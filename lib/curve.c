@@ -80,11 +80,13 @@ void igl_curve_defbasis(struct igl_context *c, long id, const float *m16,
     }
     b = (struct igl_basis *)find_basis(c, id);
     if (!b) {
-        if (igl_grow((void **)&c->bases, &c->bases_cap, (size_t)c->nbases + 1,
-                     sizeof *c->bases) < 0) {
+        b = igl_grow(c->bases, &c->bases_cap, (size_t)c->nbases + 1,
+                     sizeof *b);
+        if (!b) {
             igl_warn(c, "defbasis", "out of memory (ignored)");
             return;
         }
+        c->bases = b;
         b = &c->bases[c->nbases++];
         b->id = id;
     }

@@ -185,8 +185,10 @@ static int split(char *line, char ***tok, size_t *cap)
         *hash = 0;
     for (char *t = strtok_r(line, " \t\r\n", &save); t;
          t = strtok_r(NULL, " \t\r\n", &save)) {
-        if (igl_grow((void **)tok, cap, (size_t)n + 1, sizeof **tok) < 0)
+        char **grown = igl_grow(*tok, cap, (size_t)n + 1, sizeof **tok);
+        if (!grown)
             return -1;
+        *tok = grown;
         (*tok)[n++] = t;
     }
     return n;
@@ -244,9 +246,11 @@ static void read_script(struct igl_context *c, FILE *fp, const char *file)
         ev.time = time;
         parse_event(&r, &ev);
         r.tok = all;
-        if (igl_grow((void **)&s->events, &s->events_cap,
-                     (size_t)s->nevents + 1, sizeof *s->events) < 0)
+        void *grown = igl_grow(s->events, &s->events_cap,
+                               (size_t)s->nevents + 1, sizeof *s->events);
+        if (!grown)
             fail(&r, "out of memory%s", "");
+        s->events = grown;
         s->events[s->nevents++] = ev;
     }
     if (ferror(fp))

@@ -93,12 +93,14 @@ static void install(struct igl_context *c, const char *call, long n,
         *old = f;
         return;
     }
-    if (igl_grow((void **)&c->fonts, &c->fonts_cap, (size_t)c->nfonts + 1,
-                 sizeof *c->fonts) != 0) {
+    struct igl_font *fonts = igl_grow(c->fonts, &c->fonts_cap, (size_t)c->nfonts + 1,
+                     sizeof *fonts);
+    if (!fonts) {
         igl_warn(c, call, "out of memory for the font (ignored)");
         release(&f);
         return;
     }
+    c->fonts = fonts;
     c->fonts[c->nfonts++] = f;
 }
 

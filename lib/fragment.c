@@ -199,11 +199,13 @@ void deflinestyle(short n, Linestyle ls)
     }
     if ((size_t)n >= c->linestyles_cap) {
         size_t old = c->linestyles_cap;
-        if (igl_grow((void **)&c->linestyles, &c->linestyles_cap,
-                     (size_t)n + 1, sizeof *c->linestyles) < 0) {
+        void *grown = igl_grow(c->linestyles, &c->linestyles_cap,
+                               (size_t)n + 1, sizeof *c->linestyles);
+        if (!grown) {
             igl_warn(c, "deflinestyle", "out of memory (ignored)");
             return;
         }
+        c->linestyles = grown;
         memset(c->linestyles + old, 0,
                (c->linestyles_cap - old) * sizeof *c->linestyles);
     }
@@ -314,11 +316,13 @@ void defpattern(short n, short size, const unsigned short mask[])
     }
     if ((size_t)n >= c->patterns_cap) {
         size_t old = c->patterns_cap;
-        if (igl_grow((void **)&c->patterns, &c->patterns_cap, (size_t)n + 1,
-                     sizeof *c->patterns) < 0) {
+        void *grown = igl_grow(c->patterns, &c->patterns_cap, (size_t)n + 1,
+                               sizeof *c->patterns);
+        if (!grown) {
             igl_warn(c, "defpattern", "out of memory (ignored)");
             return;
         }
+        c->patterns = grown;
         memset(c->patterns + old, 0,
                (c->patterns_cap - old) * sizeof *c->patterns);
     }

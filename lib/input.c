@@ -46,11 +46,13 @@ static void update_fd(struct igl_context *c)
 
 void igl_input_enqueue(struct igl_context *c, Device dev, short val)
 {
-    if (igl_grow((void **)&c->events, &c->events_cap, (size_t)c->nevents + 1,
-                 sizeof *c->events) < 0) {
+    void *grown = igl_grow(c->events, &c->events_cap, (size_t)c->nevents + 1,
+                           sizeof *c->events);
+    if (!grown) {
         igl_warn(c, "qenter", "out of memory; event dropped");
         return;
     }
+    c->events = grown;
     c->events[c->nevents].dev = dev;
     c->events[c->nevents].val = val;
     c->nevents++;
@@ -208,9 +210,11 @@ static struct igl_valuator *valuator(struct igl_context *c, Device dev)
     for (long i = 0; i < in->nvaluators; i++)
         if (in->valuators[i].dev == dev)
             return &in->valuators[i];
-    if (igl_grow((void **)&in->valuators, &in->valuators_cap,
-                 (size_t)in->nvaluators + 1, sizeof *in->valuators) < 0)
+    v = igl_grow(in->valuators, &in->valuators_cap,
+                 (size_t)in->nvaluators + 1, sizeof *v);
+    if (!v)
         return NULL;
+    in->valuators = v;
     v = &in->valuators[in->nvaluators++];
     memset(v, 0, sizeof *v);
     v->dev = dev;
@@ -372,9 +376,11 @@ void tie(Device b, Device v1, Device v2)
         return;
     }
     if (i == in->nties) {
-        if (igl_grow((void **)&in->ties, &in->ties_cap, (size_t)i + 1,
-                     sizeof *in->ties) < 0)
+        void *grown = igl_grow(in->ties, &in->ties_cap, (size_t)i + 1,
+                               sizeof *in->ties);
+        if (!grown)
             return;
+        in->ties = grown;
         in->nties++;
     }
     in->ties[i].button = b;

@@ -40,11 +40,13 @@ long newpup(void)
     for (i = 0; i < m->npups && m->pups[i].in_use; i++)
         ;
     if (i == m->npups) {
-        if (igl_grow((void **)&m->pups, &m->pups_cap, (size_t)i + 1,
-                     sizeof *m->pups) < 0) {
+        void *grown = igl_grow(m->pups, &m->pups_cap, (size_t)i + 1,
+                               sizeof *m->pups);
+        if (!grown) {
             igl_warn(c, "newpup", "out of memory");
             return -1;
         }
+        m->pups = grown;
         m->npups++;
     }
     memset(&m->pups[i], 0, sizeof m->pups[i]);
@@ -85,7 +87,7 @@ static char *label_of(const char *s, size_t n)
 static void add_item(struct igl_context *c, const char *call,
                      struct igl_pup *p, const char *s, size_t n, va_list *ap)
 {
-    struct igl_pup_item it;
+    struct igl_pup_item it, *items;
     int title = 0, bad = 0, has_x = 0;
     char what = 0;
     memset(&it, 0, sizeof it);
@@ -134,12 +136,13 @@ static void add_item(struct igl_context *c, const char *call,
         return;
     }
     if (!(it.label = label_of(s, n)) ||
-        igl_grow((void **)&p->items, &p->items_cap, (size_t)p->nitems + 1,
-                 sizeof *p->items) < 0) {
+        !(items = igl_grow(p->items, &p->items_cap, (size_t)p->nitems + 1,
+                           sizeof *items))) {
         free(it.label);
         igl_warn(c, call, "out of memory (item skipped)");
         return;
     }
+    p->items = items;
     if (!it.label[0] && !it.fn && !it.submenu && !has_x) {
         /* Nothing to show or choose: "|" twice, or a piece that only
          * names the menu function (%F). */

@@ -34,11 +34,11 @@ int igl_add_item(struct igl_model_builder *b, int type, long line,
                  const char *text)
 {
     irisgl_model *m = b->m;
-    void *p = m->items;
+    void *p;
     irisgl_item *it;
 
     if (m->nitems == IRISGL_NONE ||
-        igl_grow(&p, &b->cap_items, m->nitems + 1, sizeof *it) < 0)
+        !(p = igl_grow(m->items, &b->cap_items, m->nitems + 1, sizeof *it)))
         return -1;
     m->items = p;
     it = &m->items[m->nitems];
@@ -61,11 +61,11 @@ int igl_add_vertex(struct igl_model_builder *b, const float pos[3],
                    const float normal[3])
 {
     irisgl_model *m = b->m;
-    void *p = m->vertices;
+    void *p;
     irisgl_vertex *v;
 
     if (m->nvertices == IRISGL_NONE ||
-        igl_grow(&p, &b->cap_vertices, m->nvertices + 1, sizeof *v) < 0)
+        !(p = igl_grow(m->vertices, &b->cap_vertices, m->nvertices + 1, sizeof *v)))
         return -1;
     m->vertices = p;
     v = &m->vertices[m->nvertices++];
@@ -80,10 +80,10 @@ int igl_add_vertex(struct igl_model_builder *b, const float pos[3],
 int igl_add_inside(struct igl_model_builder *b, const float pt[3])
 {
     irisgl_model *m = b->m;
-    void *p = m->inside;
+    void *p;
 
     if (m->ninside > IRISGL_NONE / 3 - 1 ||
-        igl_grow(&p, &b->cap_inside, 3 * (m->ninside + 1), sizeof(float)) < 0)
+        !(p = igl_grow(m->inside, &b->cap_inside, 3 * (m->ninside + 1), sizeof(float))))
         return -1;
     m->inside = p;
     memcpy(&m->inside[3 * m->ninside], pt, 3 * sizeof(float));
@@ -94,10 +94,10 @@ int igl_add_inside(struct igl_model_builder *b, const float pt[3])
 int igl_add_polygon(struct igl_model_builder *b, const irisgl_polygon *poly)
 {
     irisgl_model *m = b->m;
-    void *p = m->polygons;
+    void *p;
 
     if (m->npolygons == IRISGL_NONE ||
-        igl_grow(&p, &b->cap_polygons, m->npolygons + 1, sizeof *poly) < 0)
+        !(p = igl_grow(m->polygons, &b->cap_polygons, m->npolygons + 1, sizeof *poly)))
         return -1;
     m->polygons = p;
     m->polygons[m->npolygons] = *poly;

@@ -2,8 +2,7 @@
 /*
  * model.h - internal helpers shared by the model-format files
  * (lib/model*.c): the line reader with its "file:line: message" errors,
- * number and keyword parsing (array growth is grow.h's igl_grow),
- * the C-locale guard and the building blocks of irisgl_model.
+ * number and keyword parsing, the C-locale guard and the building blocks of irisgl_model.
  *
  * Nothing here is exported (the library is built with hidden visibility
  * and these names carry the igl_ prefix).
@@ -11,7 +10,8 @@
 #ifndef IGL_MODEL_H
 #define IGL_MODEL_H
 
-#include "grow.h"
+#include "base.h"
+#include "vec.h"
 #include "irisgl.h"
 
 #include <locale.h>
@@ -40,12 +40,6 @@ void igl_error_plain(struct igl_errbuf *e, const char *fmt, ...)
 /* Copies at most max bytes of s into out (outlen bytes) for quoting in a
  * message: control bytes become \xNN, long text ends in "...". */
 const char *igl_quote(char *out, size_t outlen, const char *s);
-
-/* --- memory ------------------------------------------------------------ */
-
-
-/* strdup that returns NULL on failure (strdup is not C11). */
-char *igl_strdup(const char *s);
 
 /* --- locale -------------------------------------------------------------- */
 
@@ -171,8 +165,5 @@ int igl_add_inside(struct igl_model_builder *b, const float p[3]);
 /* Appends polygon p (its vertices already added, first..nvertices-1) and
  * the item that places it in the file. */
 int igl_add_polygon(struct igl_model_builder *b, const irisgl_polygon *p);
-
-/* Unit vector of v; returns its length before normalising. */
-double igl_normalize3(double v[3]);
 
 #endif

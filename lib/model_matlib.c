@@ -67,7 +67,6 @@ static int begin_entry(struct mparser *mp, char **tok, size_t n)
 {
     char q[64];
     irisgl_material *m;
-    void *p = mp->lib->materials;
 
     if (mp->open)
         return igl_fail(&mp->r, "material '%s' (line %ld) has no 'end' "
@@ -79,9 +78,10 @@ static int begin_entry(struct mparser *mp, char **tok, size_t n)
         return igl_fail(&mp->r, "invalid material name '%s' (letters, "
                         "digits, '_', '.' and '-' only)",
                         igl_quote(q, sizeof q, tok[1]));
-    if (igl_grow(&p, &mp->cap, mp->lib->count + 1, sizeof *m) < 0)
+    m = igl_grow(mp->lib->materials, &mp->cap, mp->lib->count + 1, sizeof *m);
+    if (!m)
         return igl_fail(&mp->r, "out of memory");
-    mp->lib->materials = p;
+    mp->lib->materials = m;
     m = &mp->lib->materials[mp->lib->count];
     memset(m, 0, sizeof *m);
     m->name = igl_strdup(tok[1]);

@@ -24,18 +24,8 @@
 void igl_error_vat(struct igl_errbuf *e, const char *name, long line,
                    const char *fmt, va_list ap)
 {
-    int n;
-
-    if (!e || !e->buf || e->len == 0)
-        return;
-    if (line > 0)
-        n = snprintf(e->buf, e->len, "%s:%ld: ", name, line);
-    else
-        n = snprintf(e->buf, e->len, "%s: ", name);
-    if (n < 0)
-        n = 0;
-    if ((size_t)n < e->len)
-        vsnprintf(e->buf + n, e->len - (size_t)n, fmt, ap);
+    if (e)
+        igl_vformat_at(e->buf, e->len, name, line, fmt, ap);
 }
 
 void igl_error_at(struct igl_errbuf *e, const char *name, long line,
@@ -52,10 +42,8 @@ void igl_error_plain(struct igl_errbuf *e, const char *fmt, ...)
 {
     va_list ap;
 
-    if (!e || !e->buf || e->len == 0)
-        return;
     va_start(ap, fmt);
-    vsnprintf(e->buf, e->len, fmt, ap);
+    igl_error_vat(e, NULL, 0, fmt, ap);
     va_end(ap);
 }
 
@@ -88,18 +76,6 @@ const char *igl_quote(char *out, size_t outlen, const char *s)
     }
     out[o] = '\0';
     return out;
-}
-
-/* --- memory ------------------------------------------------------------ */
-
-char *igl_strdup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = malloc(n);
-
-    if (p)
-        memcpy(p, s, n);
-    return p;
 }
 
 /* --- the line reader ----------------------------------------------------- */
@@ -144,10 +120,9 @@ int igl_fail(struct igl_reader *r, const char *fmt, ...)
 
 static int reader_put(struct igl_reader *r, int c)
 {
-    void *p = r->buf;
-
     if (r->len + 2 > r->cap) {
-        if (igl_grow(&p, &r->cap, r->len + 2, 1) < 0)
+        char *p = igl_grow(r->buf, &r->cap, r->len + 2, 1);
+        if (!p)
             return igl_fail(r, "out of memory (line too long)");
         r->buf = p;
     }
@@ -500,18 +475,4 @@ int igl_check_written(FILE *fp, struct igl_errbuf *e)
         return 0;
     igl_error_plain(e, "write error: %s", strerror(errno));
     return -1;
-}
-
-/* --- small vector help --------------------------------------------------- */
-
-double igl_normalize3(double v[3])
-{
-    double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-
-    if (len > 0) {
-        v[0] /= len;
-        v[1] /= len;
-        v[2] /= len;
-    }
-    return len;
 }

@@ -181,9 +181,11 @@ void igl_nurbs_bgntrim(struct igl_context *c)
 
 int igl_nurbs_loop_add(struct igl_trim_loop *loop, double s, double t)
 {
-    if (igl_grow((void **)&loop->st, &loop->cap, 2 * (size_t)(loop->n + 1),
-                 sizeof *loop->st) < 0)
+    double *st = igl_grow(loop->st, &loop->cap, 2 * (size_t)(loop->n + 1),
+                          sizeof *st);
+    if (!st)
         return -1;
+    loop->st = st;
     loop->st[2 * loop->n] = s;
     loop->st[2 * loop->n + 1] = t;
     loop->n++;
@@ -215,12 +217,14 @@ void igl_nurbs_endtrim(struct igl_context *c)
                  "with a straight edge");
     else
         b->n--;                 /* the closing point repeats the first */
-    if (igl_grow((void **)&n->loops, &n->loops_cap, (size_t)n->nloops + 1,
-                 sizeof *n->loops) < 0) {
+    void *loops = igl_grow(n->loops, &n->loops_cap, (size_t)n->nloops + 1,
+                           sizeof *n->loops);
+    if (!loops) {
         igl_warn(c, "endtrim", "out of memory (loop ignored)");
         b->n = 0;
         return;
     }
+    n->loops = loops;
     n->loops[n->nloops++] = *b;
     memset(b, 0, sizeof *b);
 }

@@ -85,7 +85,7 @@ static long next_replaceable(const struct igl_object *o)
 void igl_object_record(struct igl_context *c, const struct igl_op *op)
 {
     struct igl_object *o = c->recording;
-    struct igl_record r;
+    struct igl_record r, *recs;
     long at = o->at;
     if (copy_op(&r, op) < 0)
         goto oom;
@@ -99,11 +99,12 @@ void igl_object_record(struct igl_context *c, const struct igl_op *op)
         }
         at = o->n;              /* past the end: objreplace appends */
     }
-    if (igl_grow((void **)&o->recs, &o->cap, (size_t)o->n + 1,
-                 sizeof *o->recs) < 0) {
+    recs = igl_grow(o->recs, &o->cap, (size_t)o->n + 1, sizeof *recs);
+    if (!recs) {
         free((void *)r.op.data);
         goto oom;
     }
+    o->recs = recs;
     memmove(&o->recs[at + 1], &o->recs[at],
             sizeof *o->recs * (size_t)(o->n - at));
     o->recs[at] = r;
@@ -185,11 +186,13 @@ void makeobj(Object id)
         return;
     }
     if (!o) {
-        if (igl_grow((void **)&c->objects, &c->objects_cap, (size_t)c->nobjects + 1,
-                     sizeof *c->objects) < 0) {
+        void *objects = igl_grow(c->objects, &c->objects_cap,
+                                 (size_t)c->nobjects + 1, sizeof *c->objects);
+        if (!objects) {
             igl_warn(c, "makeobj", "out of memory (ignored)");
             return;
         }
+        c->objects = objects;
         o = &c->objects[c->nobjects++];
         memset(o, 0, sizeof *o);
         o->id = id;

@@ -112,12 +112,14 @@ static void resolve_pending(struct igl_context *c, struct igl_state *st,
 static int push_vertex(struct igl_context *c, struct igl_assembly *as,
                        const struct igl_vertex *v)
 {
-    if (igl_grow((void **)&as->verts, &as->cap, (size_t)as->count + 1,
-                 sizeof *as->verts) < 0) {
+    struct igl_vertex *verts = igl_grow(as->verts, &as->cap,
+                                        (size_t)as->count + 1, sizeof *verts);
+    if (!verts) {
         igl_warn(c, as->begun_by ? as->begun_by : "v3f",
                  "out of memory for the polygon's vertices");
         return -1;
     }
+    as->verts = verts;
     as->verts[as->count++] = *v;
     return 0;
 }
@@ -482,6 +484,19 @@ void igl_prim_swaptmesh(struct igl_context *c)
     }
 }
 
+/* Room for the four vertex registers of a mesh or strip; 0 or -1. */
+static int hold_four(struct igl_assembly *as)
+{
+    struct igl_vertex *verts;
+
+    if (as->cap >= 4)
+        return 0;
+    if (!(verts = igl_grow(as->verts, &as->cap, 4, sizeof *verts)))
+        return -1;
+    as->verts = verts;
+    return 0;
+}
+
 /* bgntmesh(3G): two vertex registers; each new vertex makes a triangle
  * with them and replaces the older one (swaptmesh: the newer).  Every
  * triangle keeps the first one's rotation, and flat shading takes the
@@ -491,8 +506,7 @@ static void tmesh_vertex(struct igl_context *c, struct igl_window *w,
 {
     struct igl_assembly *as = &w->st.as;
     if (as->emitted < 2) {
-        if (as->cap < 4 && igl_grow((void **)&as->verts, &as->cap, 4,
-                                    sizeof *as->verts) < 0)
+        if (hold_four(as) < 0)
             return;
         as->verts[as->emitted++] = *v;
         return;
@@ -520,8 +534,7 @@ static void qstrip_vertex(struct igl_context *c, struct igl_window *w,
 {
     struct igl_assembly *as = &w->st.as;
     long slot = as->emitted < 4 ? as->emitted : 2 + (as->emitted & 1);
-    if (as->cap < 4 && igl_grow((void **)&as->verts, &as->cap, 4,
-                                sizeof *as->verts) < 0)
+    if (hold_four(as) < 0)
         return;
     as->verts[slot] = *v;
     as->emitted++;

@@ -225,11 +225,14 @@ static long decode(struct igl_context *c, const char *call, long type,
             code = type == STR_16 ? s16[n] : s32[n] & 0xffffffffUL;
         if (code == 0)
             break;
-        if (igl_grow((void **)&codes, &cap, (size_t)n + 1, sizeof *codes)) {
+        unsigned long *grown = igl_grow(codes, &cap, (size_t)n + 1,
+                                        sizeof *codes);
+        if (!grown) {
             igl_warn(c, call, "out of memory for the string (ignored)");
             free(codes);
             return -1;
         }
+        codes = grown;
         codes[n] = code;
     }
     *out = codes;

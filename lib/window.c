@@ -133,9 +133,11 @@ static struct igl_window *open_window(struct igl_context *c, const char *call,
     int width, height, x, y;
     if (window_size(c, call, &width, &height, &x, &y) < 0)
         return NULL;
-    if (igl_grow((void **)&c->windows, &c->windows_cap, (size_t)c->nwindows + 1,
-                 sizeof *c->windows) < 0 ||
-        !(w = calloc(1, sizeof *w))) {
+    void *windows = igl_grow(c->windows, &c->windows_cap,
+                             (size_t)c->nwindows + 1, sizeof *c->windows);
+    if (windows)
+        c->windows = windows;
+    if (!windows || !(w = calloc(1, sizeof *w))) {
         igl_warn(c, call, "out of memory");
         return NULL;
     }

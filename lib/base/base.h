@@ -1,0 +1,48 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * base.h - the small helpers the library, its tools and its benches all
+ * share, each written once: a growable array, a string copy and the
+ * "file:line: message" formatter of every parser.  Small vector maths
+ * is beside it in vec.h.
+ *
+ * lib/base/ is compiled into libirisgl (hidden: none of these names is
+ * exported by the shared library) and into $(BUILD)/libiglbase.a for
+ * programs that do not link the static library; the Makefile puts
+ * lib/base on every include path, so all code includes "base.h".
+ */
+#ifndef IGL_BASE_H
+#define IGL_BASE_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+/* Returns array (elements of elem bytes, *cap of them) with room for at
+ * least need elements: the same pointer when it already has, else a
+ * reallocated one (capacity doubling from 16) with *cap updated.  NULL
+ * when the size would overflow or memory runs out; array and *cap are
+ * then untouched (the caller still owns array).  A NULL array with
+ * *cap == 0 starts a new one.  Typical use:
+ *
+ *     struct rec *r = igl_grow(o->recs, &o->cap, o->n + 1, sizeof *r);
+ *     if (!r)
+ *         return -1;
+ *     o->recs = r;
+ */
+void *igl_grow(void *array, size_t *cap, size_t need, size_t elem);
+
+/* A malloc'd copy of s (not NULL), or NULL when memory runs out: strdup
+ * is POSIX, not C11, so the library and tools use this one. */
+char *igl_strdup(const char *s);
+
+/* Writes "name:line: message" into err (errlen bytes, always
+ * NUL-terminated, truncated when too long): "name: message" when
+ * line <= 0, just the message when name is NULL.  Does nothing when err
+ * is NULL or errlen 0.  Returns -1, so a parser can end with
+ * `return igl_format_at(...)`. */
+int igl_format_at(char *err, size_t errlen, const char *name, long line,
+                  const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+int igl_vformat_at(char *err, size_t errlen, const char *name, long line,
+                   const char *fmt, va_list ap)
+    __attribute__((format(printf, 5, 0)));
+
+#endif
