@@ -23,13 +23,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "grow.h"
+#include "base.h"
 #include "tiles_int.h"
 
-/* Rows a band holds: a 1280-pixel band is 320 KB of colour and z.
- * Until the raster stage has its tile window, one band holds them all. */
-#define TILE_WINDOW 0
-#define BAND_ROWS (TILE_WINDOW ? 32 : (1 << 24))
+/* Rows a band holds: a 1280-pixel band is 320 KB of colour and z. */
+#define BAND_ROWS 32
 /* Estimated work (pixels touched, plus a fixed cost a primitive) that
  * makes a batch worth handing to an idle pool; and the bounds past which
  * a batch waits for a busy pool rather than growing. */
@@ -105,8 +103,10 @@ static size_t arena_take(struct igl_batch *b, size_t size)
         at = ALIGN;
     if (at + size < at)
         return 0;
-    if (igl_grow((void **)&b->arena, &b->arena_cap, at + size, 1) < 0)
+    char *a = igl_grow(b->arena, &b->arena_cap, at + size, 1);
+    if (!a)
         return 0;
+    b->arena = a;
     b->used = at + size;
     return at;
 }
@@ -177,10 +177,12 @@ static int bands_cover(struct igl_batch *b, const struct igl_raster_target *t)
         return 0;
     if (need > b->bands_cap) {
         size_t old = b->bands_cap;
-        if (igl_grow((void **)&b->bands, &b->bands_cap, need,
-                     sizeof *b->bands) < 0)
+        struct igl_band *bd = igl_grow(b->bands, &b->bands_cap, need,
+                                       sizeof *bd);
+        if (!bd)
             return -1;
-        memset(b->bands + old, 0, (b->bands_cap - old) * sizeof *b->bands);
+        b->bands = bd;
+        memset(bd + old, 0, (b->bands_cap - old) * sizeof *bd);
     }
     if (need > b->nbands)
         b->nbands = need;
@@ -197,15 +199,18 @@ static int add_cmd(struct igl_batch *b, int kind, size_t state, size_t data,
                    size_t b0, size_t b1, double work)
 {
     struct igl_cmd *cm;
-    for (size_t i = b0; i <= b1; i++)
-        if (igl_grow((void **)&b->bands[i].cmd, &b->bands[i].cap,
-                     b->bands[i].n + 1, sizeof *b->bands[i].cmd) < 0)
+    for (size_t i = b0; i <= b1; i++) {
+        struct igl_band *bd = &b->bands[i];
+        uint32_t *list = igl_grow(bd->cmd, &bd->cap, bd->n + 1, sizeof *list);
+        if (!list)
             return -1;
+        bd->cmd = list;
+    }
     if (b->ncmds >= 0xffffffffu ||
-        igl_grow((void **)&b->cmds, &b->cmds_cap, b->ncmds + 1,
-                 sizeof *b->cmds) < 0)
+        !(cm = igl_grow(b->cmds, &b->cmds_cap, b->ncmds + 1, sizeof *cm)))
         return -1;
-    cm = b->cmds + b->ncmds;
+    b->cmds = cm;
+    cm += b->ncmds;
     cm->kind = kind;
     cm->state = state;
     cm->data = data;
@@ -421,9 +426,7 @@ static int band_target(struct igl_raster_target *t, size_t band,
         r->top = (int)top;
     if (r->bottom > r->top)
         return 0;
-#if TILE_WINDOW
     t->tile = *r;
-#endif
     return 1;
 }
 

@@ -5,7 +5,8 @@
  * of quads, flat against Gouraud shading, an intersecting pair under the
  * z-buffer, concave polygons and lines.  A failure writes the picture
  * and a diff image under build/test/out/; IRISGL_UPDATE_GOLDEN=1 rewrites
- * the goldens (look at them before committing).
+ * the goldens (look at them before committing).  Each is drawn at 1, 2
+ * and 3 threads, bit-identical.
  */
 #include "harness.h"
 #include "irisgl.h"
@@ -30,12 +31,44 @@ static void nrm3(double x, double y, double z)
     n3f(n);
 }
 
+/* Each picture as the first thread count drew it (colour and z), for
+ * the others to match exactly. */
+static struct first_drawn {
+    const char *name;
+    unsigned *px;
+    int *z;
+} firsts[8];
+static int threads_now;
+
+static void same_at_every_thread_count(const char *name, int w, int h)
+{
+    size_t n = (size_t)w * (size_t)h, i = 0;
+    while (i < sizeof firsts / sizeof *firsts && firsts[i].name &&
+           strcmp(firsts[i].name, name) != 0)
+        i++;
+    if (i == sizeof firsts / sizeof *firsts)
+        return;
+    if (!firsts[i].name) {
+        firsts[i].name = name;
+        firsts[i].px = pt_copy_pixels();
+        firsts[i].z = pt_copy_z();
+        return;
+    }
+    CHECK(firsts[i].px && memcmp(firsts[i].px, pt_pixels(),
+                                 n * sizeof *firsts[i].px) == 0,
+          "%s: colour at %d threads differs from 1 thread", name, threads_now);
+    CHECK(firsts[i].z && memcmp(firsts[i].z, pt_zbuf(),
+                                n * sizeof *firsts[i].z) == 0,
+          "%s: z at %d threads differs from 1 thread", name, threads_now);
+}
+
 static void golden(const char *name, int tol)
 {
     int w, h;
     char path[256];
     long drawn = 0;
     pt_size(&w, &h);
+    same_at_every_thread_count(name, w, h);
     for (long i = 0; i < (long)w * h; i++)
         drawn += (pt_pixels()[i] & 0xffffff) != 0;
     CHECK(drawn > (long)w * h / 20, "%s: the picture is nearly empty (%ld)",
@@ -265,12 +298,19 @@ static void lines(void)
     winclose(gid);
 }
 
+/* Every picture at 1, 2 and 3 drawing threads: each matches its golden
+ * image, and 2 and 3 threads match 1 bit for bit. */
 int main(void)
 {
-    TEST_RUN(lit_sphere);
-    TEST_RUN(flat_vs_gouraud);
-    TEST_RUN(intersecting_pair);
-    TEST_RUN(concave_polygons);
-    TEST_RUN(lines);
+    for (threads_now = 1; threads_now <= 3; threads_now++) {
+        irisgl_set_threads(threads_now);
+        test_note("%d drawing thread%s", threads_now,
+                  threads_now > 1 ? "s" : "");
+        TEST_RUN(lit_sphere);
+        TEST_RUN(flat_vs_gouraud);
+        TEST_RUN(intersecting_pair);
+        TEST_RUN(concave_polygons);
+        TEST_RUN(lines);
+    }
     return test_finish();
 }

@@ -1220,6 +1220,66 @@ static void test_default_scene(void)
     scene_free(s);
 }
 
+/* The ship scene (scenes/bridge.scene, 1280x1024) drawn at 1, 2 and 3
+ * drawing threads: colour and z bit for bit the same, and a real
+ * picture (the ocean, the sky and ships: many colours). */
+static void test_ship_scene_same_at_1_2_3_threads(void)
+{
+    char err[1024];
+    struct scene *s;
+    unsigned *px1 = NULL;
+    int *z1 = NULL;
+    int saved = irisgl_get_threads();
+
+    if (scene_load("scenes/bridge.scene", &s, err, sizeof err) < 0) {
+        test_fail(__FILE__, __LINE__, "%s", err);
+        return;
+    }
+    scene_add_model_dir(s, ships_dir());
+    for (int n = 1; n <= 3; n++) {
+        irisgl_framebuffer fb;
+        long gid;
+        size_t np;
+
+        irisgl_set_threads(n);
+        gid = scene_open_window(s);
+        if (scene_setup_models(s, err, sizeof err) < 0) {
+            test_fail(__FILE__, __LINE__, "setup: %s", err);
+            winclose(gid);
+            break;
+        }
+        scene_draw_frame(s, 0);
+        swapbuffers();
+        irisgl_get_framebuffer(&fb);
+        np = (size_t)fb.width * (size_t)fb.height;
+        if (n == 1) {
+            size_t distinct = 0;
+            px1 = malloc(np * sizeof *px1);
+            z1 = malloc(np * sizeof *z1);
+            if (px1 && z1) {
+                memcpy(px1, fb.front, np * sizeof *px1);
+                memcpy(z1, fb.z, np * sizeof *z1);
+            }
+            for (size_t i = 1; px1 && i < np; i++)
+                distinct += px1[i] != px1[i - 1];
+            CHECK(fb.width == 1280 && fb.height == 1024, "%dx%d", fb.width,
+                  fb.height);
+            CHECK(distinct > 2000, "only %zu colour changes along rows",
+                  distinct);
+        } else if (px1 && z1) {
+            CHECK(memcmp(px1, fb.front, np * sizeof *px1) == 0,
+                  "colour at %d threads differs from 1 thread", n);
+            CHECK(memcmp(z1, fb.z, np * sizeof *z1) == 0,
+                  "z at %d threads differs from 1 thread", n);
+        }
+        winclose(gid);
+    }
+    irisgl_set_threads(saved);
+    free(px1);
+    free(z1);
+    scene_free(s);
+}
+
 int main(void)
 {
     TEST_RUN(test_parse_every_statement);
@@ -1243,5 +1303,6 @@ int main(void)
     TEST_RUN(test_lighting_off_shows_material_colours);
     TEST_RUN(test_backface_alone_shows_drawing_order);
     TEST_RUN(test_default_scene);
+    TEST_RUN(test_ship_scene_same_at_1_2_3_threads);
     return test_finish();
 }
