@@ -49,6 +49,10 @@ ifeq ($(SANITIZE),thread)
 BUILD   := build-tsan
 TOOLBIN := $(BUILD)/bin
 SANFLAGS := -fsanitize=thread -fno-omit-frame-pointer
+# report_signal_unsafe=0: the fatal-signal handler writes a sleeping
+# single-buffered program's last frame on purpose (lib/pace.c).
+export TSAN_OPTIONS ?= suppressions=$(CURDIR)/test/tsan.supp \
+    report_signal_unsafe=0
 endif
 # --- end of SANITIZE=thread
 

@@ -230,21 +230,29 @@ static void after_record(struct igl_context *c, struct igl_tiles *tl)
         igl_tiles_submit(c, tl);
     else if (b->used >= BATCH_BYTES || b->ncmds >= BATCH_COMMANDS)
         igl_tiles_submit(c, tl);
+    tl->inside = 0;
+}
+
+static void leave(struct igl_context *c)
+{
+    c->tiles->inside = 0;
 }
 
 /* The recording batch, ready for a command on t; NULL when threads are
- * off (draw at once). */
+ * off (draw at once).  The tiles are marked in use until leave(): a
+ * signal handler that writes a frame (pace.c) must not sync then. */
 static struct igl_batch *recording(struct igl_context *c,
                                    const struct igl_raster_target *t)
 {
     struct igl_tiles *tl = igl_tiles_get(c);
-    if (!tl || tl->threads <= 1)
+    if (!tl || tl->threads <= 1 || tl->inside)
         return NULL;
     if (bands_cover(tl->rec, t) < 0) {
         igl_tiles_submit(c, tl);
         if (bands_cover(tl->rec, t) < 0)
             return NULL;
     }
+    tl->inside = 1;
     return tl->rec;
 }
 
@@ -256,6 +264,7 @@ static void record_failed(struct igl_context *c, struct igl_batch *b,
     (void)ncmds_state;
     b->used = used;
     b->last_state = 0;
+    leave(c);
     igl_tiles_sync(c);
 }
 
@@ -264,11 +273,11 @@ void igl_tiles_polygon(struct igl_context *c,
                        const struct igl_raster_mode *m,
                        const struct igl_raster_polygon *p)
 {
-    struct igl_batch *b = recording(c, t);
+    struct igl_batch *b = p->n > 0 ? recording(c, t) : NULL;
     size_t used, state, data, b0, b1, n = (size_t)p->n;
     int32_t ymin, ymax, xmin, xmax;
     char *d;
-    if (!b || p->n <= 0) {
+    if (!b) {
         igl_raster_fill_polygon(t, m, p);
         return;
     }
@@ -282,8 +291,10 @@ void igl_tiles_polygon(struct igl_context *c,
     }
     /* a row more each way than the rows whose centres it spans */
     if (!band_range(t, (double)ymin / IGL_SUBPIXEL_ONE - 1.0,
-                    (double)ymax / IGL_SUBPIXEL_ONE + 1.0, &b0, &b1))
+                    (double)ymax / IGL_SUBPIXEL_ONE + 1.0, &b0, &b1)) {
+        leave(c);
         return;
+    }
     used = b->used;
     if (!(state = state_for(b, t, m)) ||
         !(data = arena_take(b, sizeof(struct polygon_data) +
@@ -327,8 +338,10 @@ void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
     }
     lo = p0[1] < p1[1] ? p0[1] : p1[1];
     hi = p0[1] < p1[1] ? p1[1] : p0[1];
-    if (!band_range(t, lo - margin, hi + margin, &b0, &b1))
+    if (!band_range(t, lo - margin, hi + margin, &b0, &b1)) {
+        leave(c);
         return;
+    }
     used = b->used;
     if (!(state = state_for(b, t, m)) ||
         !(data = arena_take(b, sizeof *l)))
@@ -362,8 +375,10 @@ void igl_tiles_point(struct igl_context *c, const struct igl_raster_target *t,
         igl_raster_point(t, m, p, z, col);
         return;
     }
-    if (!band_range(t, (double)p[1] - 2.0, (double)p[1] + 2.0, &b0, &b1))
+    if (!band_range(t, (double)p[1] - 2.0, (double)p[1] + 2.0, &b0, &b1)) {
+        leave(c);
         return;
+    }
     used = b->used;
     if (!(state = state_for(b, t, m)) ||
         !(data = arena_take(b, sizeof *pt)))
@@ -391,8 +406,10 @@ void igl_tiles_fill(struct igl_context *c, const struct igl_raster_target *t,
         igl_frame_fill_rect(t, &t->clip, f);
         return;
     }
-    if (!band_range(t, t->clip.bottom, t->clip.top, &b0, &b1))
+    if (!band_range(t, t->clip.bottom, t->clip.top, &b0, &b1)) {
+        leave(c);
         return;
+    }
     used = b->used;
     if (!(state = state_for(b, t, &f->m)) ||
         !(data = arena_take(b, sizeof *fd)))
@@ -414,36 +431,47 @@ failed:
 
 /* ---- drawing one band ------------------------------------------------- */
 
-/* Limits t to band's rows, r: the tile window (raster.h). */
-static int band_target(struct igl_raster_target *t, size_t band,
-                       struct igl_rect *r)
+/* Limits t to band's rows: the tile window (raster.h); 0 when the band
+ * misses t's clip rectangle. */
+static int band_target(struct igl_raster_target *t, size_t band)
 {
     long bottom = (long)band * BAND_ROWS, top = bottom + BAND_ROWS - 1;
-    *r = t->clip;
-    if (r->bottom < bottom)
-        r->bottom = (int)bottom;
-    if (r->top > top)
-        r->top = (int)top;
-    if (r->bottom > r->top)
-        return 0;
-    t->tile = *r;
-    return 1;
+    t->tile = t->clip;
+    if (t->tile.bottom < bottom)
+        t->tile.bottom = (int)bottom;
+    if (t->tile.top > top)
+        t->tile.top = (int)top;
+    return t->tile.bottom <= t->tile.top;
+}
+
+/* A band's thread's copy of the state its commands draw with, taken
+ * again only when a command's state differs from the last one's. */
+struct band_state {
+    size_t state;               /* arena offset, 0 before the first */
+    int drawable;               /* the band meets the state's clip */
+    struct igl_raster_target t;
+    struct igl_raster_mode m;
+};
+
+static void take_state(const struct igl_batch *b, size_t state, size_t band,
+                       struct igl_raster_work *work, struct band_state *bs)
+{
+    const struct cmd_state *s = (const struct cmd_state *)(b->arena + state);
+    bs->state = state;
+    bs->t = s->t;
+    bs->m = s->m;
+    if (s->pattern)
+        bs->m.pattern = (const unsigned short *)(b->arena + s->pattern);
+    bs->t.work = work;
+    bs->drawable = band_target(&bs->t, band);
 }
 
 static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
-                     size_t band, struct igl_raster_work *work)
+                     const struct band_state *bs)
 {
-    const struct cmd_state *s =
-        (const struct cmd_state *)(b->arena + cm->state);
     const char *d = b->arena + cm->data;
-    struct igl_raster_target t = s->t;
-    struct igl_raster_mode m = s->m;
-    struct igl_rect tile;
-    if (s->pattern)
-        m.pattern = (const unsigned short *)(b->arena + s->pattern);
-    t.work = work;
-    if (!band_target(&t, band, &tile))
-        return;
+    const struct igl_raster_target *t = &bs->t;
+    const struct igl_raster_mode *m = &bs->m;
     switch (cm->kind) {
     case CMD_POLYGON: {
         struct igl_raster_polygon p;
@@ -457,24 +485,24 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
         p.X = (const int32_t *)d;
         d += n * sizeof *p.X;
         p.Y = (const int32_t *)d;
-        igl_raster_fill_polygon(&t, &m, &p);
+        igl_raster_fill_polygon(t, m, &p);
         break;
     }
     case CMD_LINE: {
         const struct line_data *l = (const struct line_data *)d;
-        igl_raster_line(&t, &m, l->p0, l->z0, l->c0, l->p1, l->z1, l->c1,
+        igl_raster_line(t, m, l->p0, l->z0, l->c0, l->p1, l->z1, l->c1,
                         l->width);
         break;
     }
     case CMD_POINT: {
         const struct point_data *pt = (const struct point_data *)d;
-        igl_raster_point(&t, &m, pt->p, pt->z, pt->c);
+        igl_raster_point(t, m, pt->p, pt->z, pt->c);
         break;
     }
     default: {
         struct igl_frame_fill f = ((const struct fill_data *)d)->f;
-        f.m = m;
-        igl_frame_fill_rect(&t, &tile, &f);
+        f.m = *m;
+        igl_frame_fill_rect(t, &t->tile, &f);
         break;
     }
     }
@@ -485,8 +513,20 @@ void igl_batch_draw_band(const struct igl_batch *b, size_t band,
 {
     const struct igl_band *bd = &b->bands[band];
     const struct igl_cmd *cmds = b->cmds;
-    for (size_t i = 0; i < bd->n; i++)
-        draw_cmd(b, &cmds[bd->cmd[i]], band, work);
+    struct band_state bs;
+    bs.state = 0;
+    for (size_t i = 0; i < bd->n; i++) {
+        const struct igl_cmd *cm = &cmds[bd->cmd[i]];
+        if (cm->state != bs.state)
+            take_state(b, cm->state, band, work, &bs);
+        if (bs.drawable)
+            draw_cmd(b, cm, &bs);
+    }
+}
+
+int igl_batch_small(const struct igl_batch *b)
+{
+    return b->work < SUBMIT_WORK / 8;
 }
 
 void igl_batch_clear(struct igl_batch *b)

@@ -7,6 +7,7 @@
 #define IGL_TILES_INT_H
 
 #include <pthread.h>
+#include <signal.h>
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -44,6 +45,9 @@ struct igl_tiles {
     int threads;                /* rasterizing threads; 1 draws at once */
     struct igl_batch batch[2];
     struct igl_batch *rec;      /* the one being recorded */
+    /* The program's thread is recording or syncing (its signal handlers
+     * may run meanwhile; the workers take no signals). */
+    volatile sig_atomic_t inside;
 
     /* the pool: lock guards everything below but busy, a hint read
      * without it */
@@ -69,6 +73,9 @@ int igl_pool_busy(struct igl_tiles *tl);
  * draws; recording goes on in the other batch. */
 void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl);
 
+/* Whether the batch holds so little work that waiting for threads to
+ * draw it would cost more than drawing it. */
+int igl_batch_small(const struct igl_batch *b);
 void igl_batch_draw_band(const struct igl_batch *b, size_t band,
                          struct igl_raster_work *work);
 void igl_batch_clear(struct igl_batch *b);

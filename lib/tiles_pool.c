@@ -223,12 +223,27 @@ void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl)
 void igl_tiles_sync(struct igl_context *c)
 {
     struct igl_tiles *tl = c->tiles;
-    if (!tl || tl->threads <= 1)
+    /* inside: a signal handler interrupted this thread in the middle of
+     * recording; the frame it writes goes without the batch. */
+    if (!tl || tl->threads <= 1 || tl->inside)
         return;
-    igl_tiles_submit(c, tl);
+    tl->inside = 1;
     pthread_mutex_lock(&tl->lock);
     wait_idle_locked(tl, &c->raster_work);
     pthread_mutex_unlock(&tl->lock);
+    /* A little work (a readback after each primitive, text) costs less
+     * drawn here than handed over and waited for. */
+    if (igl_batch_small(tl->rec)) {
+        for (size_t band = 0; band < tl->rec->nbands; band++)
+            igl_batch_draw_band(tl->rec, band, &c->raster_work);
+        igl_batch_clear(tl->rec);
+    } else {
+        igl_tiles_submit(c, tl);
+        pthread_mutex_lock(&tl->lock);
+        wait_idle_locked(tl, &c->raster_work);
+        pthread_mutex_unlock(&tl->lock);
+    }
+    tl->inside = 0;
 }
 
 int igl_tiles_threads(struct igl_context *c)

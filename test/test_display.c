@@ -508,6 +508,12 @@ int main(int argc, char **argv)
     TEST_RUN(unknown_display_value_warns);
     if ((why = xvfb_skip_reason())) {
         printf("ok - live_window_under_xvfb # SKIP %s\n", why);
+    } else if (getenv("SANFLAGS") && strstr(getenv("SANFLAGS"), "thread")) {
+        /* SDL2 and Mesa's llvmpipe, built without ThreadSanitizer, run
+         * too slowly under it for the cases' timeouts. */
+        printf("ok - live_window_under_xvfb # SKIP under ThreadSanitizer\n");
+        kill(xvfb, SIGTERM);
+        waitpid(xvfb, NULL, 0);
     } else {
         TEST_RUN(live_window_under_xvfb);
         TEST_RUN(irisrender_window_under_xvfb);

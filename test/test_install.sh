@@ -14,6 +14,7 @@ TOP=$PWD
 unset MAKEFLAGS MFLAGS MAKELEVEL
 san=
 [ -n "$SANFLAGS" ] && san=SANITIZE=1
+case $SANFLAGS in *sanitize=thread*) san=SANITIZE=thread ;; esac
 
 # make_in PREFIX [DESTDIR] TARGET: the install rules, with their own
 # scratch build directory for the installed tools.  BINDIR is the install
