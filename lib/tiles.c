@@ -35,6 +35,11 @@
 #define PRIMITIVE_WORK 64.0
 #define BATCH_BYTES ((size_t)8 << 20)
 #define BATCH_COMMANDS ((size_t)1 << 16)
+/* Primitives whose per-band cost grows with their size rather than with
+ * the band's pixels: polygons of more vertices, and lines reaching more
+ * rows, are drawn whole (see their callers). */
+#define MANY_VERTICES 64
+#define LONG_LINE_ROWS (3.0 * BAND_ROWS)
 
 /* ---- recording -------------------------------------------------------- */
 
@@ -273,11 +278,15 @@ void igl_tiles_polygon(struct igl_context *c,
                        const struct igl_raster_mode *m,
                        const struct igl_raster_polygon *p)
 {
-    struct igl_batch *b = p->n > 0 ? recording(c, t) : NULL;
+    struct igl_batch *b;
     size_t used, state, data, b0, b1, n = (size_t)p->n;
     int32_t ymin, ymax, xmin, xmax;
     char *d;
-    if (!b) {
+    /* Each band sets up all of a polygon's edges: one of many vertices
+     * is drawn whole, after what came before it. */
+    if (p->n > MANY_VERTICES)
+        igl_tiles_sync(c);
+    if (p->n <= 0 || p->n > MANY_VERTICES || !(b = recording(c, t))) {
         igl_raster_fill_polygon(t, m, p);
         return;
     }
@@ -328,16 +337,21 @@ void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
                     const float p1[2], double z1, const float c1[4],
                     int width)
 {
-    struct igl_batch *b = recording(c, t);
+    struct igl_batch *b;
     size_t used, state, data, b0, b1;
     struct line_data *l;
-    double lo, hi, margin = (double)(width > 1 ? width : 1) + 2.0;
-    if (!b) {
+    double lo = p0[1] < p1[1] ? p0[1] : p1[1];
+    double hi = p0[1] < p1[1] ? p1[1] : p0[1];
+    double margin = (double)(width > 1 ? width : 1) + 2.0;
+    /* Each band walks a line from its start: a long one reaching many
+     * bands is drawn whole, after what came before it. */
+    int whole = !(hi - lo <= LONG_LINE_ROWS);
+    if (whole)
+        igl_tiles_sync(c);
+    if (whole || !(b = recording(c, t))) {
         igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
         return;
     }
-    lo = p0[1] < p1[1] ? p0[1] : p1[1];
-    hi = p0[1] < p1[1] ? p1[1] : p0[1];
     if (!band_range(t, lo - margin, hi + margin, &b0, &b1)) {
         leave(c);
         return;
