@@ -72,7 +72,7 @@ ALL_CFLAGS   := $(STD) $(WARN) $(SANFLAGS) $(CFLAGS)
 ALL_LDFLAGS  := $(SANFLAGS) $(LDFLAGS)
 LIB_LIBS     := $(PNG_LIBS) $(EXR_LIBS) -lm
 
-LIB_SRC := $(wildcard lib/*.c lib/base/*.c)
+LIB_SRC := $(wildcard lib/*.c lib/base/*.c lib/model/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
 LIB_PIC := $(LIB_SRC:lib/%.c=$(BUILD)/pic/%.o)
 LIB_A   := $(BUILD)/libirisgl.a
@@ -104,13 +104,13 @@ tools: $(CMD_BIN)
 
 # --- the library ----------------------------------------------------------
 
-$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/base/*.h) \
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
         include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -c $< -o $@
 
-$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/base/*.h) \
+$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
         include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \

@@ -4,7 +4,7 @@
  * object data (thesis IV.D and Appendix A; docs/format-shipcoord.md).
  *
  * A thin driver: the reading, the normals and the writing are the
- * library's (lib/model*.c), shared with objmaker and the renderer.
+ * library's (lib/model/), shared with objmaker and the renderer.
  */
 #include "irisgl.h"
 #include "util.h"

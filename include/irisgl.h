@@ -1392,7 +1392,7 @@ IRISGL_API void irisgl_set_warning_handler(irisgl_warning_fn fn, void *user);
 /* How many warnings have been reported (or suppressed as repeats). */
 IRISGL_API long irisgl_warning_count(void);
 
-/* BEGIN model formats (lib/model.c) */
+/* BEGIN model formats (lib/model/) */
 
 /*
  * Model formats (docs/format-shipcoord.md, docs/format-objdata.md,

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_model.c - the model-format library (lib/model*.c) through its
+ * test_model.c - the model-format library (lib/model/) through its
  * public API: ADDNORM's normals (outward, Newell, Area, crease angle,
  * tolerance), the ship coordinate, object data and materials.lib readers
  * with their file:line errors, the object data writer and OBJMAKER's

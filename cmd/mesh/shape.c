@@ -116,7 +116,7 @@ void mesh_drop_degenerate(struct mesh *m, double tolerance)
                                             m->pos + 3 * (size_t)i[1],
                                             m->pos + 3 * (size_t)i[2],
                                             &longest);
-        /* a margin over addnorm's own test (model_normals.c), which
+        /* a margin over addnorm's own test (lib/model/normals.c), which
          * would stop the whole model at such a triangle */
         if (a2 <= 4 * tolerance * longest || a2 <= 1e-9 * longest * longest)
             continue;

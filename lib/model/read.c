@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_read.c - the readers of the two polygon formats: ship coordinate
+ * read.c - the readers of the two polygon formats: ship coordinate
  * files (ADDNORM's input, docs/format-shipcoord.md) and object data files
  * (Appendix C, docs/format-objdata.md).  They share one parser: the
  * object data format is the ship coordinate format without Inside-pt,

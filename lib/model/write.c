@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_write.c - writes a model as object data (Appendix C,
+ * write.c - writes a model as object data (Appendix C,
  * docs/format-objdata.md): ADDNORM's output.
  *
  * Comments and Material lines come out where they were read (the seed's

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_objmaker.c - OBJMAKER (thesis IV.E, Appendix B, Figure 4.4):
+ * objmaker.c - OBJMAKER (thesis IV.E, Appendix B, Figure 4.4):
  * turns a model into C source that draws it with IRIS GL calls.
  *
  * The drawing function follows Figure 4.4: each vertex-normal polygon is

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_matlib.c - the material property library, materials.lib
+ * matlib.c - the material property library, materials.lib
  * (docs/format-materials.md): reading it, finding a material by name
  * case-insensitively, and turning an entry into lmdef properties.
  *

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model.h - internal helpers shared by the model-format files
- * (lib/model*.c): the line reader with its "file:line: message" errors,
- * number and keyword parsing, the C-locale guard and the building blocks of irisgl_model.
+ * model.h - internal helpers shared by the model-format files in
+ * lib/model/: the line reader with its "file:line: message" errors,
+ * number and keyword parsing, the C-locale guard and the building blocks
+ * of irisgl_model.
  *
  * Nothing here is exported (the library is built with hidden visibility
  * and these names carry the igl_ prefix).

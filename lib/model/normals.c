@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_normals.c - ADDNORM's computation (thesis IV.D, Appendix A):
+ * normals.c - ADDNORM's computation (thesis IV.D, Appendix A):
  * unit surface normals that face away from the subobject's inside point,
  * and vertex normals averaged over the polygons of the same Area that
  * share the vertex.

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * model_text.c - the text layer under every model-format reader and
+ * textio.c - the text layer under every model-format reader and
  * writer: "file:line: message" errors, a line reader without length
  * limits, whole-word keyword matching, strict number parsing and the
  * deterministic number formatting the writers share.
