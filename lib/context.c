@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * context.c - the process's one context: creation, the warning funnel,
- * and the small allocation helpers every stage shares.
+ * context.c - the process's one context: creation, the warning funnel
+ * and the parser of whole-number environment variables.
  */
 #include "context.h"
 
@@ -67,7 +67,7 @@ static int seen_before(struct igl_context *c, const char *call,
         w = &c->warnings_seen[c->nwarnings_seen];
         w->call = call;
         w->what = fmt;
-        w->text = text ? strdup(text) : NULL;
+        w->text = text ? igl_strdup(text) : NULL;
         if (fmt || w->text)
             c->nwarnings_seen++;
     }
@@ -134,19 +134,6 @@ int igl_env_long(struct igl_context *c, const char *name, long min, long max,
     }
     *out = n;
     return 1;
-}
-
-void *igl_scratch(struct igl_context *c, int slot, size_t size)
-{
-    if (size > c->scratch_size[slot]) {
-        size_t want = size < 4096 ? 4096 : size + size / 2;
-        void *p = realloc(c->scratch[slot], want);
-        if (!p)
-            return NULL;
-        c->scratch[slot] = p;
-        c->scratch_size[slot] = want;
-    }
-    return c->scratch[slot];
 }
 
 /* ---- extensions ------------------------------------------------------ */

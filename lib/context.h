@@ -532,8 +532,17 @@ int igl_env_long(struct igl_context *c, const char *name, long min, long max,
 void igl_warnings_forget(struct igl_context *c);
 
 
-/* Scratch buffer slot i of at least size bytes, kept between calls. */
-void *igl_scratch(struct igl_context *c, int slot, size_t size);
+/* Scratch buffer slot i of at least size bytes, kept between calls;
+ * NULL when memory runs out (the slot keeps its old buffer).  Inline, so
+ * a request the buffer already holds costs igl_grow's one test. */
+static inline void *igl_scratch(struct igl_context *c, int slot, size_t size)
+{
+    void *p = igl_grow(c->scratch[slot], &c->scratch_size[slot], size, 1);
+
+    if (p)
+        c->scratch[slot] = p;
+    return p;
+}
 
 /* Resets a window's drawing state to IRIS GL's defaults for its size. */
 void igl_state_init(struct igl_state *st, int width, int height);

@@ -308,15 +308,12 @@ static const uint32_t *shown_pixels(struct igl_context *c,
     struct igl_shown *s = w->shown;
     if (!igl_frame_needs_resolve(c, w))
         return igl_frame_visible(w);
-    if (s->rgba_size < n) {
-        uint32_t *p = realloc(s->rgba, n * sizeof *p);
-        if (!p) {
-            igl_warn(c, "IRISGL_DISPLAY", "out of memory; frame not shown");
-            return NULL;
-        }
-        s->rgba = p;
-        s->rgba_size = n;
+    uint32_t *p = igl_grow(s->rgba, &s->rgba_size, n, sizeof *p);
+    if (!p) {
+        igl_warn(c, "IRISGL_DISPLAY", "out of memory; frame not shown");
+        return NULL;
     }
+    s->rgba = p;
     igl_frame_resolve(c, w, igl_frame_visible(w), s->rgba);
     return s->rgba;
 }

@@ -46,12 +46,18 @@ struct reader {
     int ntok;
 };
 
+/* Reports "irisgl: file:line: " and fmt (one %s, arg) and ends the
+ * program: before any drawing, nothing is written, nothing half done. */
 static void fail(const struct reader *r, const char *fmt, const char *arg)
 {
-    fprintf(stderr, "irisgl: %s:%ld: ", r->file, r->line);
-    fprintf(stderr, fmt, arg);
-    fputc('\n', stderr);
-    /* Before any drawing: nothing is written, nothing half done. */
+    /* room for the whole message, whatever the file name's length */
+    size_t len = strlen(r->file) + strlen(fmt) + strlen(arg) + 32;
+    char *msg = malloc(len);
+
+    if (msg)
+        igl_format_at(msg, len, r->file, r->line, fmt, arg);
+    fprintf(stderr, "irisgl: %s\n",
+            msg ? msg : "IRISGL_EVENTS: out of memory");
     exit(2);
 }
 
@@ -270,7 +276,7 @@ void igl_events_init(struct igl_context *c)
                 strerror(errno));
         exit(2);
     }
-    c->script.name = strdup(path);
+    c->script.name = igl_strdup(path);
     read_script(c, fp, path);
     fclose(fp);
 }

@@ -2,19 +2,19 @@
 /*
  * image.c - the image-output stage's front door (see image.h).
  *
- * Owns: choosing the writer from the file name, checking the image
- * description, the one-line error messages, and the atomic replace: every
- * frame is written to a fresh temporary file in the target's directory
- * (made and registered by tempfile.c, so a fatal signal removes it) and
- * renamed over the target only once it is complete, so a reader (or a
- * crash) never sees a half-written frame under the final name.
- * The format writers themselves are image_png.c and image_exr.c.
+ * Owns: choosing the format from the file name, checking the image
+ * description, the one-line error messages, and the one way a frame
+ * reaches a file: through a fresh temporary in the target's directory,
+ * made, registered and renamed into place by tempfile.c (the registry the
+ * tools write through too), so a fatal signal removes it and a reader (or
+ * a crash) never sees a half-written frame under the final name.  There
+ * is no writer that opens the target itself.  The format encoders are
+ * image_png.c and image_exr.c; each writes an already-open temporary.
  */
 #include "image.h"
 #include "tempfile.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -152,37 +152,6 @@ int igl_image_write(const char *path, const struct igl_image *img,
     }
     free(tmp);
     return 0;
-}
-
-/* The direct writers: open (truncating) path itself and write into it. */
-static int write_direct(const char *path, const struct igl_image *img,
-                        writer_fn writer, char *err, size_t errlen)
-{
-    int fd, rc;
-
-    if (!path || !*path)
-        return igl_image_fail(err, errlen, "\"\"", "no file name");
-    if (igl_image_check(img, path, err, errlen))
-        return -1;
-    fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0)
-        return igl_image_fail(err, errlen, path, "%s", strerror(errno));
-    rc = writer(fd, path, img, err, errlen);
-    if (close(fd) != 0 && rc == 0)
-        rc = igl_image_fail(err, errlen, path, "%s", strerror(errno));
-    return rc;
-}
-
-int igl_image_write_png(const char *path, const struct igl_image *img,
-                        char *err, size_t errlen)
-{
-    return write_direct(path, img, igl_image_write_png_fd, err, errlen);
-}
-
-int igl_image_write_exr(const char *path, const struct igl_image *img,
-                        char *err, size_t errlen)
-{
-    return write_direct(path, img, igl_image_write_exr_fd, err, errlen);
 }
 
 int igl_image_known_format(const char *path)

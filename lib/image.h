@@ -4,9 +4,10 @@
  *
  * The frame stage hands over a plain description of the visible buffer;
  * image.c picks the writer from the path's extension (.png through
- * libpng, .exr through OpenEXR's C core), writes to a temporary file in
- * the same directory and renames it into place, so a failed write never
- * leaves a truncated file under the final name.
+ * libpng, .exr through OpenEXR's C core), writes to a registered
+ * temporary file in the same directory (tempfile.h) and renames it into
+ * place, so a failed or interrupted write never leaves a truncated file
+ * under the final name.
  *
  * Everything here is internal (hidden visibility); only the frame stage
  * and the tests call it.
@@ -57,17 +58,11 @@ int igl_image_stores_depth(const char *path);
 /* Whether path's extension names a format there is a writer for. */
 int igl_image_known_format(const char *path);
 
-/* The two writers, each writing a complete file at path (no renaming, so a
- * failure can leave a partial file there; use igl_image_write). */
-int igl_image_write_png(const char *path, const struct igl_image *img,
-                        char *err, size_t errlen);
-int igl_image_write_exr(const char *path, const struct igl_image *img,
-                        char *err, size_t errlen);
-
-/* The writers' cores.  Each writes the whole file to fd, which must be an
- * empty regular file open for writing (the EXR writer places data by
- * absolute offset), and names the file `name` in its messages.  fd is left
- * open: the caller closes it and checks that close. */
+/* The format encoders, called by igl_image_write_temp only.  Each writes
+ * the whole file to fd, which must be an empty regular file open for
+ * writing (the temporary: the EXR writer places data by absolute offset),
+ * and names the file `name` in its messages.  fd is left open: the caller
+ * closes it and checks that close. */
 int igl_image_write_png_fd(int fd, const char *name,
                            const struct igl_image *img, char *err,
                            size_t errlen);

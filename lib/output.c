@@ -73,7 +73,7 @@ static void set_output_from_env(struct igl_context *c, const char *path)
         igl_warn(c, "IRISGL_OUTPUT", "'%s' must end in .png or .exr; no "
                  "frames will be written", path);
     } else {
-        c->output_path = strdup(path);
+        c->output_path = igl_strdup(path);
         return;
     }
     c->output_notice_off = 1;
@@ -304,6 +304,6 @@ void irisgl_set_output(const char *path)
 {
     struct igl_context *c = igl_context();
     free(c->output_path);
-    c->output_path = path && *path ? strdup(path) : NULL;
+    c->output_path = path && *path ? igl_strdup(path) : NULL;
     c->output_set_by_call = 1;
 }

@@ -17,6 +17,8 @@
  */
 #include "tempfile.h"
 
+#include "base.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -131,16 +133,13 @@ static void restore_signals(const sigset_t *saved)
 static int fill_slot(struct slot *s, const char *name)
 {
     size_t n = strlen(name) + 1;
+    char *grown = igl_grow(s->name, &s->cap, n, 1);
 
-    if (n > s->cap) {
-        char *grown = realloc(s->name, n);
-        if (!grown) {
-            atomic_store(&s->state, SLOT_FREE);
-            return -1;
-        }
-        s->name = grown;
-        s->cap = n;
+    if (!grown) {
+        atomic_store(&s->state, SLOT_FREE);
+        return -1;
     }
+    s->name = grown;
     memcpy(s->name, name, n);
     atomic_store(&s->state, SLOT_LIVE);
     return 0;

@@ -148,7 +148,7 @@ static struct igl_window *open_window(struct igl_context *c, const char *call,
         return NULL;
     }
     w->gid = c->next_gid++;
-    w->title = strdup(name ? name : "");
+    w->title = igl_strdup(name ? name : "");
     w->x = x;
     w->y = y;
     w->parent = parent;
@@ -270,7 +270,7 @@ long winget(void)
 
 static void set_text(char **field, String name)
 {
-    char *t = strdup(name ? name : "");
+    char *t = igl_strdup(name ? name : "");
     if (!t)
         return;
     free(*field);

@@ -696,10 +696,6 @@ static void bad_sizes_rejected(void)
                   "%dx%d: message \"%s\"", bad[i].w, bad[i].h, err);
             if (bad[i].w == 65536)
                 snprintf(sample, sizeof sample, "%s", err);
-            /* The direct writers check too. */
-            CHECK((e ? igl_image_write_exr : igl_image_write_png)(
-                      p, &img, err, sizeof err) == -1,
-                  "direct writer took %dx%d", bad[i].w, bad[i].h);
         }
         {
             struct igl_image img = {2, 2, NULL, 0, NULL};
@@ -732,36 +728,6 @@ static void full_screen_frame(void)
     const char *d = case_dir("screen");
     png_roundtrip(join(d, "screen.png"), 1280, 1024, 0);
     exr_roundtrip(join(d, "screen.exr"), 1280, 1024, 0, 1);
-}
-
-static void direct_writers(void)
-{
-    const char *d = case_dir("direct");
-    uint32_t *px = pattern(11, 5, 3);
-    struct igl_image img = {11, 5, px, 0, NULL};
-    char err[256];
-    int w, h;
-    unsigned *back;
-    struct test_exr eb;
-
-    CHECK(igl_image_write_png(join(d, "d.png"), &img, err, sizeof err) == 0,
-          "%s", err);
-    back = test_read_png(join(d, "d.png"), &w, &h);
-    CHECK(back && w == 11 && h == 5 && back[12] == (px[12] | 0xff000000u),
-          "direct PNG wrong");
-    free(back);
-    CHECK(igl_image_write_exr(join(d, "d.exr"), &img, err, sizeof err) == 0,
-          "%s", err);
-    CHECK(test_read_exr(join(d, "d.exr"), &eb, err, sizeof err) == 0, "%s",
-          err);
-    test_exr_free(&eb);
-    CHECK(igl_image_write_png(join(d, "no/d.png"), &img, err, sizeof err) ==
-                  -1 &&
-              strstr(err, strerror(ENOENT)),
-          "message \"%s\"", err);
-    CHECK(strcmp(listing(d), "d.exr d.png") == 0, "directory holds: %s",
-          listing(d));
-    free(px);
 }
 
 static void messages_are_one_bounded_line(void)
@@ -890,7 +856,6 @@ int main(void)
     TEST_RUN(bad_sizes_rejected);
     TEST_RUN(tiny_and_wide_images);
     TEST_RUN(full_screen_frame);
-    TEST_RUN(direct_writers);
     TEST_RUN(messages_are_one_bounded_line);
     TEST_RUN(exr_reader_reports_bad_files);
     TEST_RUN(float_to_half_rounds_to_nearest_even);
