@@ -343,12 +343,14 @@ RECT_FORMS(rectf, IGL_OP_RECTF)
 CIRCLE_FORMS(circ, IGL_OP_CIRC)
 CIRCLE_FORMS(circf, IGL_OP_CIRCF)
 
-/* move, draw, pnt and the relative rmv and rdr have all six forms. */
+/* move, draw, pnt, the relative rmv and rdr, and the character position
+ * cmov (text.c draws from it) have all six forms. */
 COORD_FORMS(move, IGL_OP_MOVE)
 COORD_FORMS(draw, IGL_OP_DRAW)
 COORD_FORMS(pnt, IGL_OP_PNT)
 COORD_FORMS(rmv, IGL_OP_RMV)
 COORD_FORMS(rdr, IGL_OP_RDR)
+COORD_FORMS(cmov, IGL_OP_CMOV)
 
 void linewidth(short w) { opi(IGL_OP_LINEWIDTH, w, 0, 0, 0, 1); }
 

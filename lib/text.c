@@ -290,26 +290,7 @@ long lstrwidth(long type, Lstring str)
     return string_width(type, str, "lstrwidth");
 }
 
-/* ---- cmov and font ------------------------------------------------------ */
-
-static void submit_cmov(float x, float y, float z)
-{
-    struct igl_op op = { .code = IGL_OP_CMOV, .nargs = 3 };
-    op.a[0].f = x;
-    op.a[1].f = y;
-    op.a[2].f = z;
-    igl_submit(igl_context(), &op);
-}
-
-void cmov(Coord x, Coord y, Coord z) { submit_cmov(x, y, z); }
-void cmovi(Icoord x, Icoord y, Icoord z)
-{
-    submit_cmov((float)x, (float)y, (float)z);
-}
-void cmovs(Scoord x, Scoord y, Scoord z) { submit_cmov(x, y, z); }
-void cmov2(Coord x, Coord y) { submit_cmov(x, y, 0); }
-void cmov2i(Icoord x, Icoord y) { submit_cmov((float)x, (float)y, 0); }
-void cmov2s(Scoord x, Scoord y) { submit_cmov(x, y, 0); }
+/* ---- font (cmov's six forms are api.c's COORD_FORMS) --------------------- */
 
 void font(short fntnum)
 {
