@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_compat.c - the compatibility proof of issue 2, item 6: the
+ * test_compat.c - the compatibility proof (README, "Linking an IRIS GL program"): the
  * thesis's Figure 4.4 compiled verbatim and rendered, plus the shape of
  * the library a period program links against.
  *

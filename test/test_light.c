@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * test_light.c - the lighting stage against colours computed here by hand
- * from the thesis's equation (chapter II) as issue 2 and docs/design.md
- * state it:
+ * from the thesis's equation (chapter II) as docs/design.md "Lighting"
+ * states it:
  *
  *   C = Cme + Csa*Cma + sum over lights of atten*spot*[Cla*Cma
  *       + Cl*Cmd*max(N.L,0) + Cl*Cms*max(N.H,0)^Emss]

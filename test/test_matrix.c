@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * test_matrix.c - the matrix and viewing calls against matrices computed
- * here from their definitions (issue 2, items 3 and 7; docs/design.md
- * "Coordinates and matrices"):
+ * here from their definitions (docs/design.md "Coordinates and
+ * matrices"):
  *
  *   row vectors, p' = p M, every call pre-multiplies (M = T M), so
  *   translate lands in m[3][0..2]; angles in tenths of degrees (rot:

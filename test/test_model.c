@@ -489,7 +489,7 @@ static void tolerance_decides_what_is_shared(void)
     free(exact);
 }
 
-/* The default of the issue is 1e-4 m. */
+/* The default of docs/format-shipcoord.md is 1e-4 m. */
 static void default_tolerance_is_1e_4(void)
 {
     CHECK(IRISGL_DEFAULT_TOLERANCE == 1e-4, "%g",

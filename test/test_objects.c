@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_objects.c - display lists (issue 2: "state changes and matrix calls
- * are recorded and replayed at callobj time"; docs/design.md "The
+ * test_objects.c - display lists (state changes and matrix calls are
+ * recorded and replayed at callobj time: docs/design.md "The
  * pipeline"): makeobj/closeobj record without executing, callobj replays
  * at call time, nesting resolves at call time, delobj/isobj/genobj,
  * makeobj on an existing object empties it, an object calling itself is

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_output.c - headless output and the warnings funnel (issue 2, items
- * 4 and 5; docs/design.md "Output" and "Errors"):
+ * test_output.c - headless output and the warnings funnel
+ * (docs/design.md "Output" and "Errors"):
  *
  *   IRISGL_OUTPUT=path: every swapbuffers in double-buffer mode writes the
  *   visible frame, numbered from 0 by %d/%04d; single-buffer windows are

@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * test_robust.c - never crash, never write out of bounds, whatever the
- * program does (issue 2, "Errors"): calls before winopen, misused calls
- * and unknown tokens (one warning each, naming the call, then ignored),
- * NaN, infinities, 1e30, w <= 0, huge viewports, huge and degenerate
- * polygons, lines and points, and a fixed-seed fuzz loop of random
- * primitives and state changes.  Run it under `make test SANITIZE=1` for
+ * program does (docs/design.md, "Errors"): calls before winopen, misused
+ * calls and unknown tokens (one warning each, naming the call, then
+ * ignored), NaN, infinities, 1e30, w <= 0, huge viewports, huge and
+ * degenerate polygons, lines and points, and a fixed-seed fuzz loop of
+ * random primitives and state changes.  Run it under `make test SANITIZE=1` for
  * the out-of-bounds half; without the sanitizer a canary window checks
  * that nothing else was written.
  *

@@ -27,7 +27,7 @@ struct budget {
     size_t min, max;
 };
 
-/* The ship engineer's budgets (issue 3). */
+/* The polygon budgets of docs/ships.md (thesis IV.C.2). */
 static const struct budget budgets[] = {
     {"ddg51", 200, 300},
     {"cvn68", 100, 150},

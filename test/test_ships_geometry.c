@@ -16,8 +16,8 @@
  *     crosses the rest of the solid an even number of times (it starts
  *     outside); the inside point itself is inside by the same parity;
  *   - vertex normals of vnorm polygons lean the same way as the face;
- * plus the polygon budget of the ship (issue 3) and that every Material
- * names an entry of materials.lib.  Appendix C is object data with known
+ * plus the polygon budget of the ship (docs/ships.md) and that every
+ * Material names an entry of materials.lib.  Appendix C is object data with known
  * defects (docs/ships.md): it only has to read and bind its materials.
  */
 #include "harness.h"

@@ -5,7 +5,7 @@
  * and vertex normals averaged over the polygons of the same Area that
  * share the vertex.
  *
- * Departures from the seed, each fixing a defect the issue lists:
+ * Departures from the seed, each fixing one of its defects:
  *  - the surface normal is Newell's (summed over every edge), not the
  *    cross product of the first two edges, so collinear first vertices
  *    and slightly non-planar polygons still get the right normal;
