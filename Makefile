@@ -127,6 +127,12 @@ $(BUILD)/libirisgl.so: $(LIB_SO)
 	ln -sf libirisgl.so.$(VERSION) $(BUILD)/$(SONAME)
 	ln -sf $(SONAME) $@
 
+# the libraries a static link against $(LIB_A) needs (as the build found
+# them: libpng, OpenEXR's core, SDL2 when present, libm), for the README
+.PHONY: print-libs
+print-libs:
+	@echo $(LIB_LIBS)
+
 # --- the base kit (lib/base/) ----------------------------------------------
 # igl_grow, igl_strdup, igl_format_at (base.h) and vec.h: one source for
 # the library and every tool, test and bench.  Its objects are part of
@@ -155,6 +161,9 @@ $(TOOLBIN)/%: $(BUILD)/cmd/%.o $(CMD_COMMON_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(TOOL_LIBS) \
 	    $(LIB_LIBS)
+
+# the tools say which version they are
+$(BUILD)/cmd/%.o: ALL_CPPFLAGS += -DTOOL_VERSION='"$(VERSION)"'
 
 # --- ships: ship coordinates -> addnorm -> object data -> objmaker -> C --
 #
@@ -224,9 +233,6 @@ $(BUILD)/test/test_ships_gnu89: $(BUILD)/test/test_ships.o \
         $(SHIP_DIR)/registry.o $(SHIP_GNU89_O) $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
-# the tools say which version they are
-$(BUILD)/cmd/%.o: ALL_CPPFLAGS += -DTOOL_VERSION='"$(VERSION)"'
-
 # --- tests ----------------------------------------------------------------
 
 $(BUILD)/test/%.o: test/%.c $(wildcard test/*.h) include/irisgl.h
@@ -236,6 +242,15 @@ $(BUILD)/test/%.o: test/%.c $(wildcard test/*.h) include/irisgl.h
 
 $(BUILD)/test/test_%: $(BUILD)/test/test_%.o $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $< $(TEST_COMMON_OBJ) $(LIB_A) $(LIB_LIBS)
+
+# The public targets install missing packages first, then run a fresh make so
+# that pkg-config is asked again once the packages are there.
+test check: deps
+	@$(MAKE) --no-print-directory test-run
+
+test-run: all $(TEST_BIN) $(TEST_EXTRA)
+	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
+	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
 # --- compatibility proof: thesis Figure 4.4 (run by test/test_compat.c) ---
 # test/compat/fig44.c is the figure as printed plus the xyznormal() that
@@ -308,15 +323,6 @@ lib: include/fgl.h include/fdevice.h
 fortran-coverage:
 	$(PYTHON) $(FORTRAN_GEN) include/irisgl.h --coverage docs/api-coverage.md
 # --- end of the FORTRAN binding ---------------------------------------------
-
-# The public targets install missing packages first, then run a fresh make so
-# that pkg-config is asked again once the packages are there.
-test check: deps
-	@$(MAKE) --no-print-directory test-run
-
-test-run: all $(TEST_BIN) $(TEST_EXTRA)
-	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
-	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
 # --- irisrender: its scene tests and the demo (docs/irisrender.md) --------
 
@@ -453,6 +459,8 @@ $(BENCH_DIR)/cliffs: $(BENCH_DIR)/cliffs.o $(BENCH_COMMON_OBJ) $(LIB_A)
 
 bench-cliffs: $(BENCH_DIR)/cliffs
 	$(BENCH_DIR)/cliffs
+# --- end of the scaling bench ------------------------------------------------
+
 # --- live display (optional): SDL2 ------------------------------------------
 # IRISGL_DISPLAY=window shows windows on the desktop through SDL2 when
 # pkg-config finds it (Debian libsdl2-dev); without it lib/display_sdl.c
@@ -476,9 +484,30 @@ endif
 # --- end of the live display ------------------------------------------------
 
 # --- Debian packages --------------------------------------------------------
+# Every block adds what it needs with += (anywhere in this file: the list is
+# read when deps runs); `make deps` installs whatever is missing.
 
-DEB_PACKAGES := build-essential pkg-config libpng-dev libopenexr-dev \
+DEB_PACKAGES += build-essential pkg-config libpng-dev libopenexr-dev \
                 gfortran python3 openexr mandoc
+# clang: CI's `make test SANITIZE=clang` and `make fuzz`
+DEB_PACKAGES += clang
+# the live window (SDL2) and its test under Xvfb, driven by xdotool, read
+# back with xwd
+DEB_PACKAGES += libsdl2-dev xvfb xdotool x11-apps
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' \
+	        || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	    echo "installing Debian packages:$$missing"; \
+	    if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
+	    $$sudo apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq \
+	        --no-install-recommends $$missing; \
+	fi
+# --- end of the Debian packages ---------------------------------------------
+
 # --- material tools and digitized models (docs/irismat.md, docs/mesh2obj.md)
 #
 # irismat (cmd/irismat.c with its parts in cmd/irismat/) draws through the
@@ -533,30 +562,6 @@ $(DIGITIZED): $(SHIP_DIR)/%.obj: ships/digitized/%.ply \
 	    --materials $(SHIP_MATERIALS) -o $@ $<
 endif
 # --- end of material tools and digitized models ------------------------------
-
-# clang: CI's `make test SANITIZE=clang` and `make fuzz`
-DEB_PACKAGES += clang
-# the live window (SDL2) and its test under Xvfb, driven by xdotool, read
-# back with xwd
-DEB_PACKAGES += libsdl2-dev xvfb xdotool x11-apps
-deps:
-	@missing=""; for p in $(DEB_PACKAGES); do \
-	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' \
-	        || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	    echo "installing Debian packages:$$missing"; \
-	    if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
-	    $$sudo apt-get update -qq && \
-	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq \
-	        --no-install-recommends $$missing; \
-	fi
-
-# the libraries a static link against $(LIB_A) needs (as the build found
-# them: libpng, OpenEXR's core, SDL2 when present, libm), for the README
-.PHONY: print-libs
-print-libs:
-	@echo $(LIB_LIBS)
 
 # --- manual pages ---------------------------------------------------------
 #
