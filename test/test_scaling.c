@@ -23,6 +23,14 @@
 #define PI 3.14159265358979323846
 #define BUDGET_S 15.0
 
+/* The budget: ThreadSanitizer (SANFLAGS, from test/run.sh) slows this
+ * work about tenfold, still far from a quadratic algorithm's minutes. */
+static double budget(void)
+{
+    const char *san = getenv("SANFLAGS");
+    return san && strstr(san, "sanitize=thread") ? 4 * BUDGET_S : BUDGET_S;
+}
+
 /* CPU seconds: the budget is about work, not about a busy machine. */
 static double seconds(void)
 {
@@ -55,7 +63,7 @@ static void star_fill_has_no_cliff(void)
     /* n triangles centre - outer - inner, each of area R r sin(2 pi/n)/2 */
     area = n * 0.5 * R * r * sin(2 * PI / n);
     drawn = pt_drawn();
-    CHECK(dt < BUDGET_S, "a %d-vertex star took %.2f s", n, dt);
+    CHECK(dt < budget(), "a %d-vertex star took %.2f s", n, dt);
     CHECK(fabs(drawn - area) < 0.02 * area,
           "the star covers %ld pixels, its area is %.0f", drawn, area);
     test_note("%d-vertex star filled in %.3f s", n, dt);
@@ -109,7 +117,7 @@ static void fan_smoothing_has_no_cliff(void)
     CHECK(irisgl_model_compute_normals(m, 1e-5, IRISGL_NO_CREASE, err,
                                        sizeof err) == 0, "%s", err);
     dt = seconds() - t0;
-    CHECK(dt < BUDGET_S, "smoothing a %d-polygon fan took %.2f s", n, dt);
+    CHECK(dt < budget(), "smoothing a %d-polygon fan took %.2f s", n, dt);
     test_note("%d-polygon fan smoothed in %.3f s", n, dt);
     /* The apex (every polygon's first vertex) faces away from the inside
      * point: +z, the fan being flat. */
