@@ -54,9 +54,12 @@ struct cmd_state {
     size_t pattern_bytes;
 };
 
+/* n, then (at POLYGON_HEADER, aligned for them) z[n], color[n][4],
+ * X[n], Y[n] */
 struct polygon_data {
-    int n;                      /* then z[n], color[n][4], X[n], Y[n] */
+    int n;
 };
+#define POLYGON_HEADER 16
 
 struct line_data {
     float p0[2], p1[2];
@@ -306,13 +309,13 @@ void igl_tiles_polygon(struct igl_context *c,
     }
     used = b->used;
     if (!(state = state_for(b, t, m)) ||
-        !(data = arena_take(b, sizeof(struct polygon_data) +
+        !(data = arena_take(b, POLYGON_HEADER +
                                n * (sizeof *p->z + sizeof *p->color +
                                     2 * sizeof *p->X))))
         goto failed;
     d = b->arena + data;
     ((struct polygon_data *)d)->n = p->n;
-    d += sizeof(struct polygon_data);
+    d += POLYGON_HEADER;
     memcpy(d, p->z, n * sizeof *p->z);
     d += n * sizeof *p->z;
     memcpy(d, p->color, n * sizeof *p->color);
@@ -490,7 +493,7 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
     case CMD_POLYGON: {
         struct igl_raster_polygon p;
         size_t n = (size_t)((const struct polygon_data *)d)->n;
-        d += sizeof(struct polygon_data);
+        d += POLYGON_HEADER;
         p.n = (int)n;
         p.z = (const double *)d;
         d += n * sizeof *p.z;
