@@ -4,6 +4,7 @@
  */
 #include "glfix.h"
 
+#include "base.h"
 #include "harness.h"
 #include "pixtest.h"
 
@@ -143,8 +144,8 @@ int fx_run_self(const char *mode, const char *arg, const char *const *env,
 {
     int fd[2], status;
     pid_t pid;
-    size_t len = 0, cap = 4096;
-    char *buf;
+    size_t len = 0, cap = 0;
+    char *buf = NULL;
     fflush(stdout);
     fflush(stderr);
     if (pipe(fd) != 0)
@@ -177,18 +178,12 @@ int fx_run_self(const char *mode, const char *arg, const char *const *env,
         _exit(127);
     }
     close(fd[1]);
-    buf = malloc(cap);
     for (;;) {
         ssize_t got;
-        if (buf && cap - len < 1024) {
-            char *nb = realloc(buf, cap * 2);
-            if (!nb)
-                break;
-            buf = nb;
-            cap *= 2;
-        }
-        if (!buf)
+        char *nb = igl_grow(buf, &cap, len + 1024, 1);
+        if (!nb)
             break;
+        buf = nb;
         got = read(fd[0], buf + len, cap - len - 1);
         if (got <= 0)
             break;
@@ -255,7 +250,7 @@ const char *fx_listing(const char *dir)
     while ((e = readdir(d)) != NULL && n < 128) {
         if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
             continue;
-        names[n++] = strdup(e->d_name);
+        names[n++] = igl_strdup(e->d_name);
     }
     closedir(d);
     qsort(names, (size_t)n, sizeof names[0], by_name);
@@ -332,26 +327,6 @@ void fx_apply(const fx_mat m, const double p[4], double out[4])
     memcpy(out, r, sizeof r);
 }
 
-double fx_dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-void fx_normalize3(double v[3])
-{
-    double l = sqrt(fx_dot3(v, v));
-    if (l > 0)
-        for (int k = 0; k < 3; k++)
-            v[k] /= l;
-}
-
-void fx_cross3(const double a[3], const double b[3], double out[3])
-{
-    double r[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                    a[0] * b[1] - a[1] * b[0] };
-    memcpy(out, r, sizeof r);
-}
-
 void fx_lookat(fx_mat m, const double eye[3], const double ref[3],
                double twist_tenths)
 {
@@ -364,17 +339,17 @@ void fx_lookat(fx_mat m, const double eye[3], const double ref[3],
     fx_mat r, t, tw;
     for (int k = 0; k < 3; k++)
         back[k] = eye[k] - ref[k];
-    fx_normalize3(back);
+    igl_normalize3(back);
     for (int k = 0; k < 3; k++)
         fwd[k] = -back[k];
-    fx_cross3(fwd, wup, right);
-    if (fx_dot3(right, right) < 1e-24) {
+    igl_cross3(fwd, wup, right);
+    if (igl_dot3(right, right) < 1e-24) {
         right[0] = 1;
         right[1] = right[2] = 0;
     }
-    fx_normalize3(right);
-    fx_cross3(back, right, up);
-    fx_normalize3(up);
+    igl_normalize3(right);
+    igl_cross3(back, right, up);
+    igl_normalize3(up);
     /* eye = (p - eye) . [right up back] */
     fx_identity(r);
     for (int k = 0; k < 3; k++) {

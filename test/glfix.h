@@ -10,6 +10,8 @@
 #define TEST_GLFIX_H
 
 #include "irisgl.h"
+/* vector helpers: igl_dot3, igl_cross3, igl_normalize3 ... */
+#include "vec.h"
 
 /* ---- windows and pixels ------------------------------------------ */
 
@@ -98,10 +100,5 @@ void fx_project(const fx_mat mv, const fx_mat pr, int w, int h,
     fx_check_mat(__FILE__, __LINE__, (got), (want), (tol), (what))
 void fx_check_mat(const char *file, int line, const Matrix got,
                   const fx_mat want, double tol, const char *what);
-
-/* Vector helpers. */
-double fx_dot3(const double a[3], const double b[3]);
-void fx_normalize3(double v[3]);
-void fx_cross3(const double a[3], const double b[3], double out[3]);
 
 #endif

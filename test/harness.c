@@ -5,6 +5,7 @@
  */
 #include "harness.h"
 
+#include "base.h"
 #include "context.h"
 
 #include <png.h>
@@ -218,7 +219,7 @@ int test_compare_golden(const char *golden, const unsigned *pixels, int w,
 int test_capture(const char *cmd, char **output)
 {
     char *full;
-    size_t cap = 4096, len = 0;
+    size_t cap = 0, len = 0;
     FILE *p;
     int st;
     size_t n = strlen(cmd) + 8;
@@ -230,19 +231,17 @@ int test_capture(const char *cmd, char **output)
     free(full);
     if (!p)
         return -1;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len - 1, p);
+    char *buf = NULL;
+    for (;;) {
+        char *nb = igl_grow(buf, &cap, len + 4096, 1);
+        size_t got;
+        if (!nb)
+            break;
+        buf = nb;
+        got = fread(buf + len, 1, cap - len - 1, p);
         len += got;
         if (got == 0)
             break;
-        if (cap - len < 2) {
-            char *nb = realloc(buf, cap * 2);
-            if (!nb)
-                break;
-            buf = nb;
-            cap *= 2;
-        }
     }
     if (buf)
         buf[len] = 0;

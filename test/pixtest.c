@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base.h"
 #include "harness.h"
 #include "irisgl.h"
 
@@ -333,14 +334,10 @@ static void collect(const char *msg, void *user)
 {
     size_t n = strlen(msg);
     (void)user;
-    if (warn_len + n + 2 > warn_cap) {
-        size_t cap = (warn_len + n + 2) * 2;
-        char *p = realloc(warn_buf, cap);
-        if (!p)
-            return;
-        warn_buf = p;
-        warn_cap = cap;
-    }
+    char *p = igl_grow(warn_buf, &warn_cap, warn_len + n + 2, 1);
+    if (!p)
+        return;
+    warn_buf = p;
     memcpy(warn_buf + warn_len, msg, n);
     warn_len += n;
     warn_buf[warn_len++] = '\n';

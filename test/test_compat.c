@@ -140,14 +140,14 @@ static void hand_colour(const double n_in[3], double out[3])
     double v[3] = { FIG44_EYE_X - FIG44_REF_X, FIG44_EYE_Y - FIG44_REF_Y,
                     FIG44_EYE_Z - FIG44_REF_Z };
     double h[3], ndl, ndh;
-    fx_normalize3(n);
-    fx_normalize3(l);
-    fx_normalize3(v);
+    igl_normalize3(n);
+    igl_normalize3(l);
+    igl_normalize3(v);
     for (int k = 0; k < 3; k++)
         h[k] = l[k] + v[k];
-    fx_normalize3(h);
-    ndl = fx_dot3(n, l);
-    ndh = fx_dot3(n, h);
+    igl_normalize3(h);
+    ndl = igl_dot3(n, l);
+    ndh = igl_dot3(n, h);
     for (int k = 0; k < 3; k++) {
         double c = FIG44_SCENE_AMBIENT * haze[k];
         if (ndl > 0)

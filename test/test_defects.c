@@ -63,7 +63,7 @@ static void comment_carriage_returns_survive(void)
 {
     static const char text[] = "# three CRs\r\r\r\n";
     const char *want = "# three CRs\r\r";   /* the CRLF newline's CR goes */
-    char *cur = strdup(text);
+    char *cur = igl_strdup(text);
     size_t len = sizeof text - 1;
 
     for (int pass = 0; pass < 3 && cur; pass++) {

@@ -8,6 +8,7 @@
  * "no temporary file left behind" can be checked by listing it.
  */
 #include "exr_read.h"
+#include "glfix.h"
 #include "harness.h"
 #include "image.h"
 
@@ -53,37 +54,10 @@ static const char *join(const char *dir, const char *name)
     return b;
 }
 
-/* The directory's entries (without . and ..), space separated and sorted
- * by name, so a test can compare the whole listing with what it expects. */
-static const char *listing(const char *dir)
-{
-    static char out[2048];
-    char *names[64];
-    int n = 0;
-    DIR *d = opendir(dir);
-    struct dirent *e;
-
-    out[0] = 0;
-    if (!d)
-        return "(cannot open)";
-    while ((e = readdir(d)) && n < 64) {
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
-            names[n++] = strdup(e->d_name);
-    }
-    closedir(d);
-    for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && strcmp(names[j - 1], names[j]) > 0; j--) {
-            char *t = names[j];
-            names[j] = names[j - 1];
-            names[j - 1] = t;
-        }
-    for (int i = 0; i < n; i++) {
-        size_t len = strlen(out);
-        snprintf(out + len, sizeof out - len, "%s%s", i ? " " : "", names[i]);
-        free(names[i]);
-    }
-    return out;
-}
+/* The case's directory holds exactly want (sorted, space separated). */
+#define CHECK_DIR_HOLDS(dir, want)                                         \
+    CHECK(strcmp(fx_listing(dir), (want)) == 0, "directory holds: %s",     \
+          fx_listing(dir))
 
 /* A deterministic test pattern: every channel varies with x and y, so a
  * flip, a transpose or a channel swap all show.  Alpha is set too. */
@@ -102,7 +76,7 @@ static uint32_t *pattern(int w, int h, uint32_t seed)
 }
 
 /* Noise compresses badly: a file of it is near its raw size. */
-static uint32_t *noise(int w, int h)
+static uint32_t *noise_pixels(int w, int h)
 {
     uint32_t *p = malloc((size_t)w * (size_t)h * sizeof *p);
     uint32_t s = 12345;
@@ -380,8 +354,7 @@ static void png_rgb_gradient_odd_size(void)
 {
     const char *d = case_dir("png_rgb");
     png_roundtrip(join(d, "grad.png"), 37, 23, 0);
-    CHECK(strcmp(listing(d), "grad.png") == 0, "directory holds: %s",
-          listing(d));
+    CHECK_DIR_HOLDS(d, "grad.png");
 }
 
 static void png_rgba_keeps_alpha(void)
@@ -421,7 +394,7 @@ static void exr_rgb_z_roundtrip(void)
     test_note("largest EXR colour error %.3g (half step at 1.0: %.3g)", worst,
               1.0 / 2048);
     CHECK(worst <= 1.0 / 4096, "error %.3g above 2^-12", worst);
-    CHECK(strcmp(listing(d), "f.exr") == 0, "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, "f.exr");
 }
 
 static void exr_rgba_and_no_z(void)
@@ -496,8 +469,7 @@ static void extensions_are_case_insensitive(void)
     CHECK(test_read_exr(join(d, "x.png.exr"), &back, err, sizeof err) == 0,
           "x.png.exr is not an EXR: %s", err);
     test_exr_free(&back);
-    CHECK(strcmp(listing(d), "mixed.Exr up.PNG x.png.exr") == 0,
-          "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, "mixed.Exr up.PNG x.png.exr");
     free(px);
 }
 
@@ -527,7 +499,7 @@ static void unknown_extension_rejected(void)
     CHECK(strstr(err, "unknown image format") != NULL, "message \"%s\"", err);
     CHECK(igl_image_write("", &img, err, sizeof err) == -1, "\"\" accepted");
     CHECK(igl_image_write(NULL, &img, err, sizeof err) == -1, "NULL accepted");
-    CHECK(strcmp(listing(d), "") == 0, "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, "");
 }
 
 static void missing_directory_fails_cleanly(void)
@@ -538,7 +510,7 @@ static void missing_directory_fails_cleanly(void)
 
     expect_errno(join(d, "nope/x.png"), &img, ENOENT);
     expect_errno(join(d, "nope/x.exr"), &img, ENOENT);
-    CHECK(strcmp(listing(d), "") == 0, "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, "");
 }
 
 static void unwritable_paths_fail_cleanly(void)
@@ -558,17 +530,16 @@ static void unwritable_paths_fail_cleanly(void)
      * rename fails, and the temporary file must go. */
     mkdir(join(d, "isdir.png"), 0777);
     expect_errno(join(d, "isdir.png"), &img, EISDIR);
-    CHECK(strcmp(listing(d), "isdir.png plain") == 0, "directory holds: %s",
-          listing(d));
-    CHECK(strcmp(listing(join(d, "isdir.png")), "") == 0,
-          "isdir.png holds: %s", listing(join(d, "isdir.png")));
+    CHECK_DIR_HOLDS(d, "isdir.png plain");
+    CHECK(strcmp(fx_listing(join(d, "isdir.png")), "") == 0,
+          "isdir.png holds: %s", fx_listing(join(d, "isdir.png")));
 
     /* A read-only directory (root ignores the mode, so only as a user). */
     if (geteuid() != 0) {
         mkdir(join(d, "ro"), 0555);
         expect_errno(join(d, "ro/x.exr"), &img, EACCES);
-        CHECK(strcmp(listing(join(d, "ro")), "") == 0, "ro holds: %s",
-              listing(join(d, "ro")));
+        CHECK(strcmp(fx_listing(join(d, "ro")), "") == 0, "ro holds: %s",
+              fx_listing(join(d, "ro")));
         chmod(join(d, "ro"), 0755);
     } else {
         test_note("running as root: read-only directory case skipped");
@@ -581,7 +552,7 @@ static void failed_write_keeps_existing_file(void)
 {
     const char *d = case_dir("keep");
     const int w = 256, h = 256;
-    uint32_t *px = noise(w, h);
+    uint32_t *px = noise_pixels(w, h);
     float *z = depth_pattern(w, h);
     struct igl_image img = {w, h, px, 1, z};
     const char *names[] = {"keep.png", "keep.exr"};
@@ -611,8 +582,7 @@ static void failed_write_keeps_existing_file(void)
         free(before);
         free(after);
     }
-    CHECK(strcmp(listing(d), "keep.exr keep.png") == 0, "directory holds: %s",
-          listing(d));
+    CHECK_DIR_HOLDS(d, "keep.exr keep.png");
 
     /* And a successful write does replace it. */
     {
@@ -648,7 +618,7 @@ static void long_name_uses_short_temp_name(void)
     memcpy(name + 251, ".png", 5);
     CHECK(igl_image_write(join(d, name), &img, err, sizeof err) == 0, "%s",
           err);
-    CHECK(strcmp(listing(d), name) == 0, "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, name);
 }
 
 static void new_file_mode_follows_umask(void)
@@ -707,7 +677,7 @@ static void bad_sizes_rejected(void)
         }
     }
     test_note("e.g. %s", sample);
-    CHECK(strcmp(listing(d), "") == 0, "directory holds: %s", listing(d));
+    CHECK_DIR_HOLDS(d, "");
 }
 
 static void tiny_and_wide_images(void)

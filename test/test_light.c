@@ -238,11 +238,11 @@ static void specular_only_where_ndotl_positive(void)
     long gid = lit_window();
     double n[3] = { 0, -0.85, 0.5268 }, l[3] = { 0, 0.6, 0.8 };
     double h[3] = { 0, 0.6 / sqrt(3.6), 1.8 / sqrt(3.6) };
-    fx_normalize3(n);
+    igl_normalize3(n);
     /* This normal faces away from the light but towards the halfway
      * vector: N.L < 0 < N.H, so a specular term would show. */
-    CHECK(fx_dot3(n, l) < -0.05 && fx_dot3(n, h) > 0.2,
-          "bad case: N.L %g, N.H %g", fx_dot3(n, l), fx_dot3(n, h));
+    CHECK(igl_dot3(n, l) < -0.05 && igl_dot3(n, h) > 0.2,
+          "bad case: N.L %g, N.H %g", igl_dot3(n, l), igl_dot3(n, h));
     bind(BARE_MATERIAL(SPECULAR, 1, 1, 1, SHININESS, 1), DARK_LMODEL(),
          LIGHT_DEF(POSITION, 0, 3, 4, 0));
     square(n[0], n[1], n[2]);
@@ -266,19 +266,19 @@ static void hand_equation(const double me[3], const double ma[3],
                           const double n_in[3], double out[3])
 {
     double n[3] = { n_in[0], n_in[1], n_in[2] };
-    fx_normalize3(n);
+    igl_normalize3(n);
     for (int k = 0; k < 3; k++)
         out[k] = me[k] + sa[k] * ma[k];
     for (int i = 0; i < nl; i++) {
         double l[3] = { lt[i].dir[0], lt[i].dir[1], lt[i].dir[2] }, h[3];
         double ndl, ndh;
-        fx_normalize3(l);
+        igl_normalize3(l);
         h[0] = l[0];
         h[1] = l[1];
         h[2] = l[2] + 1;
-        fx_normalize3(h);
-        ndl = fx_dot3(n, l);
-        ndh = fx_dot3(n, h);
+        igl_normalize3(h);
+        ndl = igl_dot3(n, l);
+        ndh = igl_dot3(n, h);
         for (int k = 0; k < 3; k++) {
             out[k] += lt[i].ambient[k] * ma[k];
             if (ndl > 0)
@@ -377,11 +377,11 @@ static void local_viewer_changes_specular(void)
     bgnpolygon();
     square_vertices(-3);
     endpolygon();
-    fx_normalize3(v);
+    igl_normalize3(v);
     h[0] = v[0];
     h[1] = v[1];
     h[2] = v[2] + 1;
-    fx_normalize3(h);
+    igl_normalize3(h);
     CHECK_NEAR(spec(h[2], 8), 0.5566, 1e-3, "hand value of N.H^8");
     CHECK_RGB(centre(), spec(h[2], 8), spec(h[2], 8), spec(h[2], 8));
     winclose(gid);
@@ -516,7 +516,7 @@ static void normals_by_inverse_transpose(void)
     n[0] = 0;
     n[1] = 0.6;
     n[2] = 8000;
-    fx_normalize3(n);
+    igl_normalize3(n);
     {
         double d = 0.6 * n[1] + 0.8 * n[2];
         CHECK_RGB(centre(), d, d, d);

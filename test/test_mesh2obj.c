@@ -13,6 +13,7 @@
 #include "glfix.h"
 #include "harness.h"
 #include "irisgl.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -175,11 +176,6 @@ static void write_text(const char *p, const char *text)
 
 /* ---- independent measures ---------------------------------------------- */
 
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /* Distance from p to triangle abc, by projecting onto the plane and
  * falling back to the three edges (a different route from the tool's
  * Voronoi-region method). */
@@ -187,52 +183,38 @@ static double seg_dist(const double p[3], const double a[3],
                        const double b[3])
 {
     double ab[3], ap[3], t, d[3];
-    for (int k = 0; k < 3; k++) {
-        ab[k] = b[k] - a[k];
-        ap[k] = p[k] - a[k];
-    }
-    t = dot3(ab, ab) > 0 ? dot3(ap, ab) / dot3(ab, ab) : 0;
+    igl_sub3(b, a, ab);
+    igl_sub3(p, a, ap);
+    t = igl_dot3(ab, ab) > 0 ? igl_dot3(ap, ab) / igl_dot3(ab, ab) : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     for (int k = 0; k < 3; k++)
         d[k] = p[k] - (a[k] + t * ab[k]);
-    return sqrt(dot3(d, d));
+    return igl_length3(d);
 }
 
 static double tri_dist(const double p[3], const double a[3],
                        const double b[3], const double c[3])
 {
-    double e1[3], e2[3], n[3], ap[3], len, s, q[3], best;
-    for (int k = 0; k < 3; k++) {
-        e1[k] = b[k] - a[k];
-        e2[k] = c[k] - a[k];
-        ap[k] = p[k] - a[k];
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    len = sqrt(dot3(n, n));
+    double e1[3], e2[3], n[3], ap[3], s, q[3], best;
+    igl_sub3(b, a, e1);
+    igl_sub3(c, a, e2);
+    igl_sub3(p, a, ap);
+    igl_cross3(e1, e2, n);
     best = fmin(seg_dist(p, a, b), fmin(seg_dist(p, b, c), seg_dist(p, c, a)));
-    if (len == 0)
+    if (igl_normalize3(n) == 0)
         return best;
-    for (int k = 0; k < 3; k++)
-        n[k] /= len;
-    s = dot3(ap, n);
+    s = igl_dot3(ap, n);
     for (int k = 0; k < 3; k++)
         q[k] = p[k] - s * n[k];
     /* q inside abc: the same side of every edge */
     double w[3];
     const double *v[3] = { a, b, c };
     for (int i = 0; i < 3; i++) {
-        const double *u0 = v[i], *u1 = v[(i + 1) % 3];
         double eu[3], qu[3], x[3];
-        for (int k = 0; k < 3; k++) {
-            eu[k] = u1[k] - u0[k];
-            qu[k] = q[k] - u0[k];
-        }
-        x[0] = eu[1] * qu[2] - eu[2] * qu[1];
-        x[1] = eu[2] * qu[0] - eu[0] * qu[2];
-        x[2] = eu[0] * qu[1] - eu[1] * qu[0];
-        w[i] = dot3(x, n);
+        igl_sub3(v[(i + 1) % 3], v[i], eu);
+        igl_sub3(q, v[i], qu);
+        igl_cross3(eu, qu, x);
+        w[i] = igl_dot3(x, n);
     }
     if (w[0] >= 0 && w[1] >= 0 && w[2] >= 0)
         return fmin(best, fabs(s));
@@ -274,7 +256,7 @@ static void check_outward(const irisgl_model *m, double ymid)
         c[1] -= ymid;
         for (int k = 0; k < 3; k++)
             n[k] = p->normal[k];
-        bad += dot3(n, c) <= 0;
+        bad += igl_dot3(n, c) <= 0;
         for (size_t j = 0; j < p->count; j++) {
             const float *vn = m->vertices[p->first + j].normal;
             double l = sqrt((double)vn[0] * vn[0] + (double)vn[1] * vn[1] +

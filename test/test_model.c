@@ -6,6 +6,7 @@
  * with their file:line errors, the object data writer and OBJMAKER's
  * generated C, plus fuzzing of every reader.
  */
+#include "base.h"
 #include "harness.h"
 
 #include "irisgl.h"
@@ -78,12 +79,10 @@ static void add(struct text *t, const char *fmt, ...)
     va_start(ap, fmt);
     n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    if (t->len + (size_t)n + 1 > t->cap) {
-        t->cap = (t->len + (size_t)n + 1) * 2;
-        t->s = realloc(t->s, t->cap);
-        if (!t->s)
-            abort();
-    }
+    char *s = igl_grow(t->s, &t->cap, t->len + (size_t)n + 1, 1);
+    if (!s)
+        abort();
+    t->s = s;
     va_start(ap, fmt);
     vsnprintf(t->s + t->len, (size_t)n + 1, fmt, ap);
     va_end(ap);

@@ -15,6 +15,7 @@
  * ($BUILD/ships), the materials the tree's materials.lib.
  */
 #include "harness.h"
+#include "vec.h"
 
 #include "../cmd/scene.h"
 
@@ -164,26 +165,6 @@ struct cam {
     int w, h;
 };
 
-static void cross(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void unit(double v[3])
-{
-    double n = sqrt(dot(v, v));
-    v[0] /= n;
-    v[1] /= n;
-    v[2] /= n;
-}
-
 /* The compass: north -z, east +x, up +y. */
 static void compass(double bearing, double elev, double out[3])
 {
@@ -202,10 +183,10 @@ static struct cam make_cam(const double eye[3], const double target[3],
         c.eye[k] = eye[k];
         c.f[k] = target[k] - eye[k];
     }
-    unit(c.f);
-    cross(c.f, up, c.s);
-    unit(c.s);
-    cross(c.s, c.f, c.u);
+    igl_normalize3(c.f);
+    igl_cross3(c.f, up, c.s);
+    igl_normalize3(c.s);
+    igl_cross3(c.s, c.f, c.u);
     c.tanhalf = tan(fov / 2 * DEG);
     c.aspect = (double)w / h;
     c.w = w;
@@ -219,12 +200,12 @@ static int project(const struct cam *c, const double p[3], double *x,
                    double *y)
 {
     double d[3] = {p[0] - c->eye[0], p[1] - c->eye[1], p[2] - c->eye[2]};
-    double ze = dot(d, c->f);
+    double ze = igl_dot3(d, c->f);
 
     if (ze <= 0)
         return -1;
-    *x = (dot(d, c->s) / (ze * c->tanhalf * c->aspect) + 1) / 2 * c->w;
-    *y = (dot(d, c->u) / (ze * c->tanhalf) + 1) / 2 * c->h;
+    *x = (igl_dot3(d, c->s) / (ze * c->tanhalf * c->aspect) + 1) / 2 * c->w;
+    *y = (igl_dot3(d, c->u) / (ze * c->tanhalf) + 1) / 2 * c->h;
     return 0;
 }
 

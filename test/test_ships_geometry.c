@@ -23,6 +23,7 @@
 #include "harness.h"
 
 #include "irisgl.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -54,11 +55,6 @@ static void vsub(const float *a, const float *b, double *r)
 {
     for (int i = 0; i < 3; i++)
         r[i] = (double)a[i] - b[i];
-}
-
-static double vdot(const double *a, const double *b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 static const float *vpos(const irisgl_polygon *p, size_t k)
@@ -250,7 +246,7 @@ static void t_planar(void)
         const irisgl_polygon *p = &model->polygons[i];
         double n[3], c[3], len;
         newell(p, n);
-        len = sqrt(vdot(n, n));
+        len = sqrt(igl_dot3(n, n));
         CHECK(len > 1e-6, "%s:%ld: degenerate polygon", cur->path,
               p->line);
         if (len <= 1e-6)
@@ -262,7 +258,7 @@ static void t_planar(void)
                 v[j] = vpos(p, k)[j];
             for (int j = 0; j < 3; j++)
                 d[j] = v[j] - c[j];
-            double dev = fabs(vdot(d, n)) / len;
+            double dev = fabs(igl_dot3(d, n)) / len;
             if (dev > worst) {
                 worst = dev;
                 where = p->line;
@@ -283,12 +279,12 @@ static int ray_crosses(const irisgl_polygon *p, const double *o,
     int sign = 0;
 
     newell(p, n);
-    den = vdot(n, d);
+    den = igl_dot3(n, d);
     if (fabs(den) < 1e-12)
         return 0;
     for (int j = 0; j < 3; j++)
         a0[j] = vpos(p, 0)[j] - o[j];
-    t = vdot(n, a0) / den;
+    t = igl_dot3(n, a0) / den;
     if (t <= 1e-9)
         return 0;
     for (int j = 0; j < 3; j++)
@@ -300,10 +296,8 @@ static int ray_crosses(const irisgl_polygon *p, const double *o,
             e[j] = (double)b[j] - a[j];
             w[j] = x[j] - a[j];
         }
-        c[0] = e[1] * w[2] - e[2] * w[1];
-        c[1] = e[2] * w[0] - e[0] * w[2];
-        c[2] = e[0] * w[1] - e[1] * w[0];
-        double s = vdot(c, n);
+        igl_cross3(e, w, c);
+        double s = igl_dot3(c, n);
         if (fabs(s) < 1e-12)
             continue;
         if (sign == 0)
@@ -346,16 +340,16 @@ static void t_outward(void)
             n[j] = p->normal[j];
         vsub(vpos(p, 0), inside_of(p), off);
         /* the library's normal faces away from the inside point ... */
-        if (vdot(n, off) <= 0 && away++ < 3)
+        if (igl_dot3(n, off) <= 0 && away++ < 3)
             test_note("%s:%ld: normal faces the inside point", cur->path,
                       p->line);
         /* ... and the vertex order says the same (CCW from outside) */
         newell(p, nw);
-        if (vdot(n, nw) <= 0 && order++ < 3)
+        if (igl_dot3(n, nw) <= 0 && order++ < 3)
             test_note("%s:%ld: vertices clockwise seen from outside",
                       cur->path, p->line);
         centroid(p, c);
-        vol[p->inside] += vdot(c, nw) / 6;
+        vol[p->inside] += igl_dot3(c, nw) / 6;
         /* a ray leaving the face along its normal (tilted a little so it
          * does not run along an edge) must start outside */
         for (int j = 0; j < 3; j++) {
@@ -369,7 +363,7 @@ static void t_outward(void)
             for (size_t k = 0; k < p->count; k++) {
                 const float *vn = model->vertices[p->first + k].normal;
                 double v[3] = {vn[0], vn[1], vn[2]};
-                if (vdot(v, n) <= 0.3 && vnorm++ < 3)
+                if (igl_dot3(v, n) <= 0.3 && vnorm++ < 3)
                     test_note("%s:%ld: vertex normal %zu leans inward",
                               cur->path, p->line, k);
             }

@@ -11,6 +11,7 @@
  * Font 0's expected pixels come from lib/font_fixed.c read as text by
  * this test (its own parser of the table), not from the library.
  */
+#include "base.h"
 #include "glfix.h"
 #include "harness.h"
 
@@ -33,7 +34,7 @@ static int load_reference(void)
 {
     size_t len;
     char *text = test_slurp("lib/font_fixed.c", &len), *p;
-    long cap = 0;
+    size_t cap = 0;
     if (ref_nraster > 0) {
         free(text);
         return 1;
@@ -55,10 +56,12 @@ static int load_reference(void)
         int used;
         p++;
         while (sscanf(p, " 0x%x ,%n", &v, &used) == 1) {
-            if (ref_nraster == cap) {
-                cap = cap ? 2 * cap : 1024;
-                ref_raster = realloc(ref_raster, (size_t)cap * sizeof *ref_raster);
-            }
+            unsigned short *grown = igl_grow(ref_raster, &cap,
+                                             (size_t)ref_nraster + 1,
+                                             sizeof *grown);
+            if (!grown)
+                break;
+            ref_raster = grown;
             ref_raster[ref_nraster++] = (unsigned short)v;
             p += used;
         }

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base.h"
 #include "fuzz.h"
 
 #ifndef FUZZ_CORPUS
@@ -35,7 +36,7 @@ static unsigned char *slurp(const char *path, size_t *len)
         return NULL;
     do {
         if (n == cap) {
-            unsigned char *grown = realloc(buf, cap = cap ? 2 * cap : 4096);
+            unsigned char *grown = igl_grow(buf, &cap, n + 4096, 1);
             if (!grown) {
                 free(buf);
                 fclose(fp);
