@@ -1392,7 +1392,9 @@ IRISGL_API void irisgl_set_warning_handler(irisgl_warning_fn fn, void *user);
 /* How many warnings have been reported (or suppressed as repeats). */
 IRISGL_API long irisgl_warning_count(void);
 
-/* BEGIN model formats (lib/model/) */
+/* ------------------------------------------------------------------ */
+/* Extensions: model formats (lib/model/)                             */
+/* ------------------------------------------------------------------ */
 
 /*
  * Model formats (docs/format-shipcoord.md, docs/format-objdata.md,
@@ -1566,15 +1568,17 @@ IRISGL_API int irisgl_objmaker_write(FILE *fp, const irisgl_model *m,
                                      const irisgl_objmaker_options *opt,
                                      char *err, size_t errlen);
 
-/* END model formats */
+/* ------------------------------------------------------------------ */
+/* Extensions: the library's version                                  */
+/* ------------------------------------------------------------------ */
 
-/* BEGIN version */
 /* The library's release, "MAJOR.MINOR.PATCH"; compare it with
  * IRISGL_VERSION_STRING to catch a header/library mismatch. */
 IRISGL_API const char *irisgl_version(void);
-/* END version */
 
-/* BEGIN temporary files (lib/tempfile.c) */
+/* ------------------------------------------------------------------ */
+/* Extensions: temporary files (lib/tempfile.c)                       */
+/* ------------------------------------------------------------------ */
 
 /*
  * Temporary files: the one registry the library's frame writer and the
@@ -1622,8 +1626,6 @@ IRISGL_API void irisgl_tempfile_on_signal(irisgl_signal_fn fn);
 
 /* Installs the signal handlers now (as making a temporary does). */
 IRISGL_API void irisgl_tempfile_watch_signals(void);
-
-/* END temporary files */
 
 #ifdef IRISGL_NO_GENERIC_TYPES
 #undef Boolean
