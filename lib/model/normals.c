@@ -64,7 +64,7 @@ static void newell(const irisgl_model *m, const irisgl_polygon *p,
         f->c[k] /= (double)p->count;
         d[k] = hi[k] - lo[k];
     }
-    f->diag = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    f->diag = igl_length3(d);
 }
 
 /* |Newell| is twice the area.  A polygon thinner than the tolerance, or
@@ -91,7 +91,7 @@ static int surface_normal(irisgl_model *m, irisgl_polygon *p,
         return 0;           /* no inside point: right-hand rule */
     for (k = 0; k < 3; k++)
         d[k] = m->inside[3 * p->inside + k] - f->c[k];
-    dist = f->n[0] * d[0] + f->n[1] * d[1] + f->n[2] * d[2];
+    dist = igl_dot3(f->n, d);
     if (fabs(dist) <= tol || fabs(dist) <= 1e-9 * f->diag) {
         igl_error_at(e, m->name, p->line, "the inside point lies in the "
                      "plane of this polygon, so its outside is unknown");
@@ -350,7 +350,7 @@ static void smooth_sum(const struct smoothing *s, size_t self, double sum[3])
     sum[0] = sum[1] = sum[2] = 0;
     for (i = 0; i < s->nnear; i++) {
         const double *nq = s->f[s->near_polys[i]].n;
-        if (ns[0] * nq[0] + ns[1] * nq[1] + ns[2] * nq[2] < s->min_cos)
+        if (igl_dot3(ns, nq) < s->min_cos)
             continue;
         for (k = 0; k < 3; k++)
             sum[k] += nq[k];
