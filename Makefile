@@ -248,7 +248,7 @@ $(BUILD)/test/test_%: $(BUILD)/test/test_%.o $(TEST_COMMON_OBJ) $(LIB_A)
 test check: deps
 	@$(MAKE) --no-print-directory test-run
 
-test-run: all $(TEST_BIN) $(TEST_EXTRA)
+test-run: all $(TEST_BIN)
 	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
 	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
@@ -687,6 +687,11 @@ clean:
 	-rmdir out 2>/dev/null || true
 
 distclean: clean
+
+# make test also builds every block's extra test programs (the ships', the
+# compatibility proof's, the fuzz runners'): TEST_EXTRA is complete only
+# here, at the end of the file, where the prerequisite list is read
+test-run: $(TEST_EXTRA)
 
 # header dependencies written by -MMD (see DEPFLAGS)
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
