@@ -75,12 +75,15 @@ LIB_PIC := $(LIB_SRC:lib/%.c=$(BUILD)/pic/%.o)
 LIB_A   := $(BUILD)/libirisgl.a
 LIB_SO  := $(BUILD)/libirisgl.so.$(VERSION)
 
-# cmd/util.c, cmd/scene.c and cmd/datadir.c are shared by every tool (and the benches);
-# each other cmd/NAME.c is a program.
+# cmd/util.c, cmd/scene.c (with its parts in cmd/scene/) and cmd/datadir.c
+# are shared by every tool (and the benches); each other cmd/NAME.c is a
+# program.  SCENE_OBJ is the scene code alone, for the tests and fuzzers.
 CMD_COMMON := $(wildcard cmd/util.c cmd/scene.c cmd/datadir.c)
 CMD_SRC    := $(filter-out $(CMD_COMMON),$(wildcard cmd/*.c))
 CMD_BIN    := $(CMD_SRC:cmd/%.c=$(TOOLBIN)/%)
-CMD_COMMON_OBJ := $(CMD_COMMON:cmd/%.c=$(BUILD)/cmd/%.o)
+SCENE_PARTS := $(wildcard cmd/scene/*.c)
+CMD_COMMON_OBJ := $(patsubst cmd/%.c,$(BUILD)/cmd/%.o,$(CMD_COMMON) $(SCENE_PARTS))
+SCENE_OBJ  := $(patsubst cmd/%.c,$(BUILD)/cmd/%.o,cmd/scene.c $(SCENE_PARTS))
 
 TEST_SRC := $(wildcard test/test_*.c)
 TEST_BIN := $(TEST_SRC:test/%.c=$(BUILD)/test/%)
@@ -299,9 +302,9 @@ test-run: all $(TEST_BIN) $(TEST_EXTRA)
 
 # --- irisrender: its scene tests and the demo (docs/irisrender.md) --------
 
-# the scene tests draw through the renderer's own cmd/scene.c
+# the scene tests draw through the renderer's own scene code (SCENE_OBJ)
 $(BUILD)/test/test_render_scene: $(BUILD)/test/test_render_scene.o \
-        $(BUILD)/cmd/scene.o $(TEST_COMMON_OBJ) $(LIB_A)
+        $(SCENE_OBJ) $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 $(BUILD)/test/test_render_scene.o: cmd/scene.h
 
@@ -397,13 +400,14 @@ $(FUZZ_OBJ_DIR)/%.o: test/fuzz/%.c test/fuzz/fuzz.h include/irisgl.h \
 	$(CC) $(ALL_CPPFLAGS) -Icmd $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/test/test_fuzz_%: test/fuzz/runner.c $(FUZZ_OBJ_DIR)/fuzz_%.o \
-        $(FUZZ_OBJ_DIR)/fuzz_util.o $(BUILD)/cmd/scene.o $(LIB_A)
+        $(FUZZ_OBJ_DIR)/fuzz_util.o $(SCENE_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DFUZZ_NAME='"fuzz_$*"' \
 	    -DFUZZ_CORPUS='"test/fuzz/corpus/$*"' $(ALL_LDFLAGS) -o $@ \
 	    $(filter %.c %.o,$^) $(LIB_A) $(LIB_LIBS)
 
 FUZZ_BUILD := build-fuzz
+FUZZ_SCENE_OBJ := $(SCENE_OBJ:$(BUILD)/%=$(FUZZ_BUILD)/%)
 FUZZ_SAN   := -fsanitize=address,undefined,float-cast-overflow \
               -fno-sanitize-recover=all -fno-omit-frame-pointer
 T       ?= scene
@@ -412,10 +416,10 @@ SECONDS ?= 60
 fuzz:
 	@$(MAKE) --no-print-directory CC=clang BUILD=$(FUZZ_BUILD) \
 	    SANFLAGS='$(FUZZ_SAN) -fsanitize=fuzzer-no-link' \
-	    $(FUZZ_BUILD)/libirisgl.a $(FUZZ_BUILD)/cmd/scene.o
+	    $(FUZZ_BUILD)/libirisgl.a $(FUZZ_SCENE_OBJ)
 	clang $(ALL_CPPFLAGS) -Icmd -std=c11 -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer \
 	    -o $(FUZZ_BUILD)/fuzz_$(T) test/fuzz/fuzz_$(T).c test/fuzz/fuzz_util.c \
-	    $(FUZZ_BUILD)/cmd/scene.o $(FUZZ_BUILD)/libirisgl.a $(LIB_LIBS)
+	    $(FUZZ_SCENE_OBJ) $(FUZZ_BUILD)/libirisgl.a $(LIB_LIBS)
 	@mkdir -p $(FUZZ_BUILD)/corpus/$(T)
 	$(FUZZ_BUILD)/fuzz_$(T) -max_total_time=$(SECONDS) -timeout=10 \
 	    -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus/$(T) \
