@@ -302,6 +302,13 @@ test-run: all $(TEST_BIN) $(TEST_EXTRA)
 
 # --- irisrender: its scene tests and the demo (docs/irisrender.md) --------
 
+# irisrender (cmd/irisrender.c) writes its output files with
+# cmd/irisrender/outputs.c
+IRISRENDER_OBJ := $(patsubst cmd/%.c,$(BUILD)/cmd/%.o,\
+                      $(wildcard cmd/irisrender/*.c))
+$(IRISRENDER_OBJ): ALL_CPPFLAGS += -Icmd
+$(TOOLBIN)/irisrender $(INST_DIR)/bin/irisrender: $(IRISRENDER_OBJ)
+
 # the scene tests draw through the renderer's own scene code (SCENE_OBJ)
 $(BUILD)/test/test_render_scene: $(BUILD)/test/test_render_scene.o \
         $(SCENE_OBJ) $(TEST_COMMON_OBJ) $(LIB_A)
