@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "base.h"
 #include "util.h"
 
 /* Set only when building the installed tools (Makefile, install block). */
@@ -33,7 +34,7 @@ char *tool_path_join(const char *dir, const char *rel)
 
 static int add(char **dirs, size_t *n, const char *dir, const char *rel)
 {
-    char *d = rel ? tool_path_join(dir, rel) : strdup(dir);
+    char *d = rel ? tool_path_join(dir, rel) : igl_strdup(dir);
 
     if (!d)
         return -1;

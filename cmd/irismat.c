@@ -14,6 +14,7 @@
  * The drawing is the library's own (cmd/irismat/studio.c); the fit's
  * maths is cmd/irismat/matfit.c.  docs/irismat.md documents the tool.
  */
+#include "base.h"
 #include "irismat/irismat.h"
 #include "irismat/studio.h"
 #include "util.h"
@@ -69,12 +70,11 @@ static const char usage[] =
 
 static int parse_triple(const char *s, double v[3])
 {
-    char *copy = malloc(strlen(s) + 1), *tok, *save = NULL;
+    char *copy = igl_strdup(s), *tok, *save = NULL;
     int n = 0, rc = 0;
 
     if (!copy)
         return -1;
-    strcpy(copy, s);
     for (tok = strtok_r(copy, ",", &save); tok;
          tok = strtok_r(NULL, ",", &save)) {
         if (n == 3 || tool_parse_double(tok, &v[n]) < 0) {

@@ -13,57 +13,16 @@
  * draws a frame through the IRIS GL API.  Nothing here writes files;
  * irisrender and the benchmarks decide what to do with a frame.
  *
- * Self-contained (libc and irisgl.h only), so a benchmark or a test can
- * link the scene objects without the tools' util.o.
+ * Self-contained (libc, irisgl.h and the library's base kit only), so a
+ * benchmark or a test can link the scene objects without the tools'
+ * util.o.
  */
 #include "scene.h"
 #include "scene/parts.h"
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* ====================================================================== */
-/* Small helpers                                                          */
-/* ====================================================================== */
-
-char *scene_strdup(const char *s)
-{
-    char *d = malloc(strlen(s) + 1);
-
-    if (d)
-        strcpy(d, s);
-    return d;
-}
-
-/* "name:line: message" (just "name: message" when line is 0); -1. */
-int scene_vfail(char *err, size_t errlen, const char *name, long line,
-                const char *fmt, va_list ap)
-{
-    int n = 0;
-
-    if (!err || errlen == 0)
-        return -1;
-    if (line > 0)
-        n = snprintf(err, errlen, "%s:%ld: ", name, line);
-    else
-        n = snprintf(err, errlen, "%s: ", name);
-    if (n >= 0 && (size_t)n < errlen)
-        vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-    return -1;
-}
-
-int scene_fail(char *err, size_t errlen, const char *name, long line,
-               const char *fmt, ...)
-{
-    va_list ap;
-
-    va_start(ap, fmt);
-    scene_vfail(err, errlen, name, line, fmt, ap);
-    va_end(ap);
-    return -1;
-}
 
 /* ====================================================================== */
 /* The scene and its defaults                                             */
@@ -128,8 +87,8 @@ struct scene *scene_new(const char *name, const char *path)
     if (!s)
         return NULL;
     set_defaults(s);
-    s->name = scene_strdup(name);
-    s->ocean = scene_strdup("ocean");
+    s->name = igl_strdup(name);
+    s->ocean = igl_strdup("ocean");
     s->dir = malloc(slash ? (size_t)(slash - path) + 2 : 2);
     if (!s->name || !s->ocean || !s->dir) {
         scene_free(s);
@@ -146,7 +105,7 @@ struct scene *scene_new(const char *name, const char *path)
 int scene_add_model_dir(struct scene *s, const char *dir)
 {
     size_t cap = s->nmodel_dirs;
-    char *d = scene_strdup(dir);
+    char *d = igl_strdup(dir);
     char **grown;
 
     if (!d)
@@ -163,7 +122,7 @@ int scene_add_model_dir(struct scene *s, const char *dir)
 
 int scene_set_materials(struct scene *s, const char *path)
 {
-    char *p = scene_strdup(path);
+    char *p = igl_strdup(path);
 
     if (!p)
         return -1;

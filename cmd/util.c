@@ -9,8 +9,8 @@
  */
 #include "util.h"
 
-
-#include <irisgl.h>
+#include "base.h"
+#include "irisgl.h"
 
 #include <errno.h>
 #include <math.h>
@@ -154,12 +154,11 @@ int tool_output_open(struct tool_output *o, const char *path)
         o->fp = stdout;
         return 0;
     }
-    o->path = malloc(strlen(path) + 1);
+    o->path = igl_strdup(path);
     if (!o->path) {
         tool_error("out of memory");
         return -1;
     }
-    strcpy(o->path, path);
     /* The library's registry: a fatal signal removes the temporary. */
     fd = irisgl_tempfile_create(path, &o->tmp);
     if (fd < 0) {
@@ -213,7 +212,7 @@ char *tool_program_dir(const char *argv0)
 {
     char buf[4096];
     ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    char *slash, *dir;
+    char *slash;
 
     if (n > 0 && (size_t)n < sizeof buf - 1) {
         buf[n] = '\0';
@@ -226,8 +225,5 @@ char *tool_program_dir(const char *argv0)
     if (!slash)
         return NULL;
     *slash = '\0';
-    dir = malloc(strlen(buf) + 1);
-    if (dir)
-        strcpy(dir, buf);
-    return dir;
+    return igl_strdup(buf);
 }

@@ -32,7 +32,7 @@ block() {
 # leaves it.
 W=$T/w
 mkdir -p "$W/build" "$W/out"
-for d in include cmd scenes ships materials.lib; do ln -s "$TOP/$d" "$W/$d"; done
+for d in include lib cmd scenes ships materials.lib; do ln -s "$TOP/$d" "$W/$d"; done
 ln -s "$BINDIR" "$W/bin"
 for f in libirisgl.a libirisgl.so libirisgl.so.0 libirisgl.so.0.1.0; do
     ln -s "$BUILD/$f" "$W/build/$f"

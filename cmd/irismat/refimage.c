@@ -13,6 +13,7 @@
  */
 #include "refimage.h"
 #include "util.h"
+#include "vec.h"
 
 #include <math.h>
 #include <png.h>
@@ -82,26 +83,6 @@ static int masked(const struct ref_image *mask, size_t i)
     return p[0] + p[1] + p[2] > 1.5f;       /* white on black */
 }
 
-static void normalize(double v[3])
-{
-    double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-
-    for (int k = 0; k < 3; k++)
-        v[k] /= len;
-}
-
-static void cross(const double a[3], const double b[3], double out[3])
-{
-    out[0] = a[1] * b[2] - a[2] * b[1];
-    out[1] = a[2] * b[0] - a[0] * b[2];
-    out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 int ref_sphere(const struct ref_image *mask, struct ref_sphere *s)
 {
     double sx = 0, sy = 0;
@@ -132,24 +113,23 @@ int ref_samples(const struct ref_image *img, const struct ref_image *mask,
 
     memcpy(l, light, sizeof l);
     memcpy(v, view, sizeof v);
-    normalize(l);
-    normalize(v);
-    for (int i = 0; i < 3; i++)
-        h[i] = l[i] + v[i];
-    if (dot(h, h) < 1e-12)
+    igl_normalize3(l);
+    igl_normalize3(v);
+    igl_add3(l, v, h);
+    if (igl_dot3(h, h) < 1e-12)
         return -1;          /* light straight behind the sphere */
-    normalize(h);
+    igl_normalize3(h);
     /* the picture's up is the world's y made perpendicular to the view */
-    double d = dot(up, v);
+    double d = igl_dot3(up, v);
     for (int i = 0; i < 3; i++)
         up[i] -= d * v[i];
-    if (dot(up, up) < 1e-12) {
+    if (igl_dot3(up, up) < 1e-12) {
         up[0] = 0;
         up[1] = 0;
         up[2] = -1;
     }
-    normalize(up);
-    cross(up, v, right);
+    igl_normalize3(up);
+    igl_cross3(up, v, right);
     for (size_t i = 0; i < n; i++)
         if (masked(mask, i))
             count++;
@@ -169,8 +149,8 @@ int ref_samples(const struct ref_image *img, const struct ref_image *mask,
             continue;
         for (int c = 0; c < 3; c++)
             nrm[c] = x * right[c] + y * up[c] + sqrt(z2) * v[c];
-        s[k].ndl = dot(nrm, l);
-        s[k].ndh = dot(nrm, h);
+        s[k].ndl = igl_dot3(nrm, l);
+        s[k].ndh = igl_dot3(nrm, h);
         for (int c = 0; c < 3; c++)
             s[k].rgb[c] = img->rgb[3 * i + (size_t)c];
         k++;

@@ -12,6 +12,7 @@
  */
 #include "outputs.h"
 
+#include "base.h"
 #include "irisgl.h"
 #include "util.h"
 
@@ -159,13 +160,13 @@ int outputs_make_patterns(const char *const *given, size_t count,
                 return tool_usage_error("-o -: standard output is a "
                                         "terminal; redirect it to a file "
                                         "or a pipe");
-            pats[i] = strdup("-");
+            pats[i] = igl_strdup("-");
             /* A reader that goes away must be a write error we clean up
              * after, not a SIGPIPE that leaves the temporaries. */
             signal(SIGPIPE, SIG_IGN);
         } else {
             pats[i] = conv == 0 && frames > 1 ?
-                numbered_pattern(given[i]) : strdup(given[i]);
+                numbered_pattern(given[i]) : igl_strdup(given[i]);
         }
         if (!pats[i]) {
             tool_error("out of memory");
@@ -235,17 +236,13 @@ int outputs_save_frame(struct run *r, long k)
     size_t i;
 
     for (i = 0; i < r->npatterns; i++) {
-        struct staged *f;
-        if (r->nfiles == r->capfiles) {
-            size_t cap = r->capfiles ? 2 * r->capfiles : 16;
-            struct staged *grown = realloc(r->files, cap * sizeof *grown);
-            if (!grown) {
-                tool_error("out of memory");
-                return -1;
-            }
-            r->files = grown;
-            r->capfiles = cap;
+        struct staged *f = igl_grow(r->files, &r->capfiles, r->nfiles + 1,
+                                    sizeof *f);
+        if (!f) {
+            tool_error("out of memory");
+            return -1;
         }
+        r->files = f;
         f = &r->files[r->nfiles];
         memset(f, 0, sizeof *f);
         if (!(f->path = frame_path(r->patterns[i], k))) {

@@ -11,6 +11,7 @@
  * exist.
  */
 #include "mesh.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -29,11 +30,6 @@ struct grid {
     size_t query;
 };
 
-static double dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 static void vertex(const struct mesh *m, unsigned i, double out[3])
 {
     for (int k = 0; k < 3; k++)
@@ -48,25 +44,23 @@ static double point_triangle2(const double p[3], const double a[3],
     double ab[3], ac[3], ap[3], bp[3], cp[3], q[3], d[3];
     double d1, d2, d3, d4, d5, d6, va, vb, vc, v, w, den;
 
-    for (int k = 0; k < 3; k++) {
-        ab[k] = b[k] - a[k];
-        ac[k] = c[k] - a[k];
-        ap[k] = p[k] - a[k];
-        bp[k] = p[k] - b[k];
-        cp[k] = p[k] - c[k];
-    }
-    d1 = dot(ab, ap);
-    d2 = dot(ac, ap);
+    igl_sub3(b, a, ab);
+    igl_sub3(c, a, ac);
+    igl_sub3(p, a, ap);
+    igl_sub3(p, b, bp);
+    igl_sub3(p, c, cp);
+    d1 = igl_dot3(ab, ap);
+    d2 = igl_dot3(ac, ap);
     if (d1 <= 0 && d2 <= 0)
-        return dot(ap, ap);
-    d3 = dot(ab, bp);
-    d4 = dot(ac, bp);
+        return igl_dot3(ap, ap);
+    d3 = igl_dot3(ab, bp);
+    d4 = igl_dot3(ac, bp);
     if (d3 >= 0 && d4 <= d3)
-        return dot(bp, bp);
-    d5 = dot(ab, cp);
-    d6 = dot(ac, cp);
+        return igl_dot3(bp, bp);
+    d5 = igl_dot3(ab, cp);
+    d6 = igl_dot3(ac, cp);
     if (d6 >= 0 && d5 <= d6)
-        return dot(cp, cp);
+        return igl_dot3(cp, cp);
     vc = d1 * d4 - d3 * d2;
     vb = d5 * d2 - d1 * d6;
     va = d3 * d6 - d5 * d4;
@@ -85,15 +79,14 @@ static double point_triangle2(const double p[3], const double a[3],
     } else {
         den = va + vb + vc;
         if (!(den > 0))     /* no area: the nearest vertex will do */
-            return fmin(dot(ap, ap), fmin(dot(bp, bp), dot(cp, cp)));
+            return fmin(igl_dot3(ap, ap), fmin(igl_dot3(bp, bp), igl_dot3(cp, cp)));
         v = vb / den;
         w = vc / den;
         for (int k = 0; k < 3; k++)
             q[k] = a[k] + ab[k] * v + ac[k] * w;
     }
-    for (int k = 0; k < 3; k++)
-        d[k] = p[k] - q[k];
-    return dot(d, d);
+    igl_sub3(p, q, d);
+    return igl_dot3(d, d);
 }
 
 /* ---- the grid ------------------------------------------------------------ */
@@ -285,13 +278,9 @@ static void tri_normal(const struct mesh *m, size_t t, double n[3])
     vertex(m, m->index[3 * t], a);
     vertex(m, m->index[3 * t + 1], b);
     vertex(m, m->index[3 * t + 2], c);
-    for (int k = 0; k < 3; k++) {
-        e1[k] = b[k] - a[k];
-        e2[k] = c[k] - a[k];
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    igl_sub3(b, a, e1);
+    igl_sub3(c, a, e2);
+    igl_cross3(e1, e2, n);
 }
 
 static double twice_area(const struct mesh *m, size_t t)
@@ -299,7 +288,7 @@ static double twice_area(const struct mesh *m, size_t t)
     double n[3];
 
     tri_normal(m, t, n);
-    return sqrt(dot(n, n));
+    return igl_length3(n);
 }
 
 /* Points of `from` (vertices, then a lattice on each triangle with about
@@ -369,7 +358,7 @@ size_t mesh_match_winding(struct mesh *simple, const struct mesh *original)
     for (size_t t = 0; t < simple->ntriangles; t++) {
         double v[3][3], n[3], vote = 0, len;
         tri_normal(simple, t, n);
-        len = sqrt(dot(n, n));
+        len = igl_length3(n);
         for (int i = 0; i < 3; i++)
             vertex(simple, simple->index[3 * t + (size_t)i], v[i]);
         /* four points inside the triangle each ask the original surface
@@ -384,9 +373,9 @@ size_t mesh_match_winding(struct mesh *simple, const struct mesh *original)
             }
             nearest_triangle(&g, p, &which);
             tri_normal(original, which, m);
-            double ml = sqrt(dot(m, m));
+            double ml = igl_length3(m);
             if (len > 0 && ml > 0)
-                vote += dot(n, m) / (len * ml);
+                vote += igl_dot3(n, m) / (len * ml);
         }
         if (vote < 0) {
             unsigned *i = simple->index + 3 * t, k = i[1];

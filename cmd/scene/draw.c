@@ -50,7 +50,7 @@ void scene_camera_at(const struct scene *s, double t, double eye[3],
             dir[k] = c->target[k] - c->eye[k];
             up[k] = c->up[k];
         }
-        scene_normalise3(dir);
+        igl_normalize3(dir);
         return;
     }
     /* On the bridge: the ship carries the eye, and the view is a relative
@@ -73,18 +73,18 @@ void scene_view_matrix(const struct scene *s, double t, Matrix m)
     int k;
 
     scene_camera_at(s, t, eye, f, up);
-    scene_cross3(f, up, side);
-    scene_normalise3(side);
-    scene_cross3(side, f, u);
+    igl_cross3(f, up, side);
+    igl_normalize3(side);
+    igl_cross3(side, f, u);
     for (k = 0; k < 3; k++) {
         m[k][0] = (float)side[k];
         m[k][1] = (float)u[k];
         m[k][2] = (float)-f[k];
         m[k][3] = 0;
     }
-    m[3][0] = (float)-scene_dot3(side, eye);
-    m[3][1] = (float)-scene_dot3(u, eye);
-    m[3][2] = (float)scene_dot3(f, eye);
+    m[3][0] = (float)-igl_dot3(side, eye);
+    m[3][1] = (float)-igl_dot3(u, eye);
+    m[3][2] = (float)igl_dot3(f, eye);
     m[3][3] = 1;
 }
 

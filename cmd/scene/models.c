@@ -137,20 +137,21 @@ static int load_model(struct scene *s, struct scene_model *m, char *err,
      * error would quote the first line of whatever file it names. */
     if (strchr(m->name, '/') && !ends_with(m->name, ".obj") &&
         !ends_with(m->name, ".ship"))
-        return scene_fail(err, errlen, s->name, m->line, "model '%s': a "
-                          "model file's name ends in .obj or .ship",
-                          m->name);
+        return igl_format_at(err, errlen, s->name, m->line,
+                             "model '%s': a model file's name ends in .obj "
+                             "or .ship", m->name);
     m->path = find_model(s, m->name);
     if (!m->path) {
         search_path_text(s, dirs, sizeof dirs);
-        return scene_fail(err, errlen, s->name, m->line, "model '%s' not "
-                          "found (looked for %s.obj and %s.ship in %s)",
-                          m->name, m->name, m->name, dirs);
+        return igl_format_at(err, errlen, s->name, m->line,
+                             "model '%s' not found (looked for %s.obj and "
+                             "%s.ship in %s)", m->name, m->name, m->name,
+                             dirs);
     }
     if (read_model(m->path, &m->data, msg, sizeof msg) < 0 ||
         irisgl_model_bind_materials(m->data, s->matlib, msg, sizeof msg) < 0)
-        return scene_fail(err, errlen, s->name, m->line, "model '%s': %s",
-                          m->name, msg);
+        return igl_format_at(err, errlen, s->name, m->line,
+                             "model '%s': %s", m->name, msg);
     model_bounds(m);
     return 0;
 }
@@ -289,7 +290,8 @@ static int load_materials(struct scene *s, char *err, size_t errlen)
     char msg[1024];
 
     if (irisgl_matlib_load(path, &s->matlib, msg, sizeof msg) < 0)
-        return scene_fail(err, errlen, s->name, 0, "materials: %s", msg);
+        return igl_format_at(err, errlen, s->name, 0, "materials: %s",
+                             msg);
     return 0;
 }
 
@@ -299,9 +301,9 @@ static int find_ocean_material(struct scene *s, char *err, size_t errlen)
         return 0;
     s->ocean_material = irisgl_matlib_find(s->matlib, s->ocean);
     if (!s->ocean_material)
-        return scene_fail(err, errlen, s->name, s->ocean_line, "ocean: "
-                          "no material '%s' in %s", s->ocean,
-                          s->matlib->name);
+        return igl_format_at(err, errlen, s->name, s->ocean_line,
+                             "ocean: no material '%s' in %s", s->ocean,
+                             s->matlib->name);
     unlit_colour(s, s->ocean_material, s->ocean_colour);
     return 0;
 }

@@ -12,29 +12,13 @@
 #include "parts.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
 #define MAX_PIXELS 32767        /* the library's largest window side */
-
-/* base (an array of elem-byte elements, *cap of them) grown to hold at
- * least n: the new base, or NULL (base is then unchanged). */
-static void *grow(void *base, size_t *cap, size_t n, size_t elem)
-{
-    size_t c = *cap ? *cap : 8;
-    void *b;
-
-    if (n <= *cap)
-        return base;
-    while (c < n)
-        c *= 2;
-    b = realloc(base, c * elem);
-    if (b)
-        *cap = c;
-    return b;
-}
 
 /* A finite decimal number filling the whole token. */
 static int to_number(const char *s, double *out)
@@ -129,7 +113,7 @@ static int perr(struct parser *p, const char *fmt, ...)
     va_list ap;
 
     va_start(ap, fmt);
-    scene_vfail(p->err, p->errlen, p->s->name, p->line, fmt, ap);
+    igl_vformat_at(p->err, p->errlen, p->s->name, p->line, fmt, ap);
     va_end(ap);
     return -1;
 }
@@ -151,7 +135,7 @@ static int split_words(struct parser *p, char *line)
     p->ntok = 0;
     for (w = strtok_r(line, space, &rest); w;
          w = strtok_r(NULL, space, &rest)) {
-        char **tok = grow(p->tok, &p->captok, p->ntok + 1, sizeof *tok);
+        char **tok = igl_grow(p->tok, &p->captok, p->ntok + 1, sizeof *tok);
         if (!tok)
             return out_of_memory(p);
         p->tok = tok;
@@ -334,7 +318,7 @@ static int st_ocean(struct parser *p)
     p->s->ocean_line = p->line;
     if (strcasecmp(p->tok[1], "none") == 0)
         return 0;
-    if (!(p->s->ocean = scene_strdup(p->tok[1])))
+    if (!(p->s->ocean = igl_strdup(p->tok[1])))
         return out_of_memory(p);
     return 0;
 }
@@ -388,7 +372,7 @@ static int camera_bridge(struct parser *p)
         return perr(p, "camera: elevation must be between -90 and 90 "
                        "(exclusive): the view needs a horizon");
     free(p->camera_ship);
-    if (!(p->camera_ship = scene_strdup(p->tok[2])))
+    if (!(p->camera_ship = igl_strdup(p->tok[2])))
         return out_of_memory(p);
     c->kind = SCENE_CAMERA_BRIDGE;
     c->height = a[0].v[0];
@@ -416,12 +400,11 @@ static int camera_eye(struct parser *p)
         return perr(p, "camera: needs eye X Y Z and target X Y Z");
     for (k = 0; k < 3; k++)
         dir[k] = a[1].v[k] - a[0].v[k];
-    if (scene_normalise3(dir) == 0)
+    if (igl_normalize3(dir) == 0)
         return perr(p, "camera: the target is the eye");
-    scene_cross3(dir, a[2].v, side);
-    if (sqrt(scene_dot3(side, side)) <
-            1e-6 * sqrt(scene_dot3(a[2].v, a[2].v)) ||
-        scene_dot3(a[2].v, a[2].v) == 0)
+    igl_cross3(dir, a[2].v, side);
+    if (igl_length3(side) < 1e-6 * igl_length3(a[2].v) ||
+        igl_dot3(a[2].v, a[2].v) == 0)
         return perr(p, "camera: up (%g %g %g) is parallel to the view "
                        "direction; give another up", a[2].v[0], a[2].v[1],
                     a[2].v[2]);
@@ -472,13 +455,13 @@ static long model_index(struct parser *p, const char *name)
     for (i = 0; i < s->nmodels; i++)
         if (strcmp(s->models[i].name, name) == 0)
             return (long)i;
-    m = grow(s->models, &p->models_cap, s->nmodels + 1, sizeof *m);
+    m = igl_grow(s->models, &p->models_cap, s->nmodels + 1, sizeof *m);
     if (!m)
         return -1;
     s->models = m;
     m = &s->models[s->nmodels];
     memset(m, 0, sizeof *m);
-    if (!(m->name = scene_strdup(name)))
+    if (!(m->name = igl_strdup(name)))
         return -1;
     m->line = p->line;
     return (long)s->nmodels++;
@@ -541,11 +524,11 @@ static int st_ship(struct parser *p)
     ship.line = p->line;
     ship.heading = wrap_degrees(a[4].v[0]);
     ship.speed = a[5].v[0];
-    grown = grow(s->ships, &p->ships_cap, s->nships + 1, sizeof *grown);
+    grown = igl_grow(s->ships, &p->ships_cap, s->nships + 1, sizeof *grown);
     if (grown)
         s->ships = grown;
     if ((model = model_index(p, p->tok[2])) < 0 || !grown ||
-        !(ship.name = scene_strdup(p->tok[1])))
+        !(ship.name = igl_strdup(p->tok[1])))
         return out_of_memory(p);
     ship.model = (size_t)model;
     s->ships[s->nships++] = ship;
@@ -634,8 +617,8 @@ static int parse_lines(struct parser *p, FILE *fp)
     }
     free(line);
     if (rc == 0 && ferror(fp))
-        rc = scene_fail(p->err, p->errlen, p->s->name, 0,
-                        "read error: %s", strerror(errno));
+        rc = igl_format_at(p->err, p->errlen, p->s->name, 0,
+                           "read error: %s", strerror(errno));
     return rc < 0 ? -1 : resolve(p);
 }
 
@@ -654,7 +637,7 @@ static int read_scene(FILE *fp, const char *name, const char *path,
     if (!p.s || !p.seen) {
         scene_free(p.s);
         free(p.seen);
-        return scene_fail(err, errlen, name, 0, "out of memory");
+        return igl_format_at(err, errlen, name, 0, "out of memory");
     }
     rc = parse_lines(&p, fp);
     free(p.tok);
@@ -685,7 +668,8 @@ int scene_load(const char *path, struct scene **out, char *err,
         return read_scene(stdin, "<stdin>", NULL, out, err, errlen);
     fp = fopen(path, "r");
     if (!fp)
-        return scene_fail(err, errlen, path, 0, "%s", strerror(errno));
+        return igl_format_at(err, errlen, path, 0, "%s",
+                             strerror(errno));
     rc = read_scene(fp, path, path, out, err, errlen);
     fclose(fp);
     return rc;
