@@ -192,7 +192,7 @@ static int check_modes(const struct options *o)
 enum { OPT_START = 256, OPT_SHADE, OPT_HIDDEN, OPT_LIGHTING, OPT_BACKLIT,
        OPT_SHIPS, OPT_MATERIALS, OPT_RANGE, OPT_WINDOW };
 
-static int take_option(int c, struct options *o, int *done)
+static int take_option(int c, struct options *o, char **argv, int *done)
 {
     switch (c) {
     case 'o':
@@ -237,15 +237,8 @@ static int take_option(int c, struct options *o, int *done)
     case OPT_MATERIALS: o->materials = optarg; return TOOL_EXIT_OK;
     case 'q': o->quiet = 1; return TOOL_EXIT_OK;
     case OPT_WINDOW: o->window = 1; return TOOL_EXIT_OK;
-    case 'h':
-        fputs(usage, stdout);
-        *done = 1;
-        return TOOL_EXIT_OK;
-    case 'V':
-        *done = 1;
-        return tool_version();
-    default:
-        return TOOL_EXIT_USAGE;
+    default:            /* --help, --version and the errors */
+        return tool_common_option(c, usage, argv, done);
     }
 }
 
@@ -279,12 +272,7 @@ static int parse_options(int argc, char **argv, struct options *o,
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":o:n:r:s:qhV", longopts, NULL))
            != -1) {
-        if (c == ':')
-            return tool_usage_error("option '%s' needs an argument",
-                                    argv[optind - 1]);
-        if (c == '?')
-            return tool_usage_error("unknown option '%s'", argv[optind - 1]);
-        rc = take_option(c, o, done);
+        rc = take_option(c, o, argv, done);
         if (rc != TOOL_EXIT_OK || *done)
             return rc;
     }
