@@ -5,7 +5,8 @@
  *
  * The seed's tools wrote straight into a fixed file name ("objdata",
  * "newburk1.c") and left it half written on any error; here an output
- * appears under its name only once it is complete.
+ * appears under its name only once it is complete, written through the
+ * library's temporary-file registry like every frame the library saves.
  */
 #include "util.h"
 

@@ -54,7 +54,10 @@ void tool_close_input(FILE *fp);
 /* Output to a path through a temporary file in the same directory,
  * renamed into place by tool_output_commit; or to stdout (path NULL or
  * "-").  On any failure, and on SIGINT/SIGTERM/SIGHUP, the temporary is
- * removed, so no partial file is left behind. */
+ * removed, so no partial file is left behind.  The temporary is made,
+ * committed and discarded by the library's one registry
+ * (irisgl_tempfile_*, lib/tempfile.c), the same that writes its frames:
+ * this is only a stdio stream over it. */
 struct tool_output {
     FILE *fp;
     char *path;
