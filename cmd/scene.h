@@ -3,8 +3,9 @@
  * scene.h - ship scenes: the scene format of docs/scene-format.md, and
  * drawing a scene through the IRIS GL API.
  *
- * Shared by irisrender, its tests and the benchmarks.  The life of a
- * scene:
+ * Shared by irisrender, its tests and the benchmarks; implemented by
+ * cmd/scene.c and its parts in cmd/scene/ (parse.c, models.c, draw.c).
+ * The life of a scene:
  *
  *     struct scene *s;
  *     if (scene_load("scenes/bridge.scene", &s, err, sizeof err) < 0) ...
