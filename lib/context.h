@@ -19,10 +19,7 @@
 #include "input.h"
 #include "irisgl.h"
 #include "menu.h"
-
-/* The IRIS-4D's 24-bit signed z range (getgdesc GD_ZMIN, GD_ZMAX). */
-#define IGL_ZMIN (-0x800000L)
-#define IGL_ZMAX 0x7fffffL
+#include "raster.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
 #define IGL_SCREEN_WIDTH 1280
@@ -87,10 +84,6 @@ struct igl_deftable {
 
 #define IGL_MATRIX_STACK_DEPTH MATRIXSTACKDEPTH
 #define IGL_VIEWPORT_STACK_DEPTH VPSTACKDEPTH
-
-struct igl_rect {
-    int left, right, bottom, top;       /* inclusive pixel bounds */
-};
 
 struct igl_matrices {
     int mode;                           /* MSINGLE, MVIEWING, MPROJECTION */
@@ -338,12 +331,6 @@ struct igl_constraints {
     long aspect[2];
     long step[2];
     long fudge[2];
-};
-
-/* Memory the rasterizer reuses between polygons. */
-struct igl_raster_work {
-    void *buf;
-    size_t size;
 };
 
 /* ---- raster fonts (font.c) ------------------------------------------- */

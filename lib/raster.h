@@ -1,19 +1,40 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * raster.h - scan conversion: window-space polygons, lines and points to
- * pixels, with the z test and Gouraud or flat colour.  The hot loops of
- * the library live behind this interface, in raster.c.
+ * raster.h - the interface of the scan-conversion stage: window-space
+ * polygons, lines and points to pixels, with the z test, Gouraud or flat
+ * colour, stipples, masks, logic ops and blending.  It stands on its own
+ * small types (no context: the stage can be read and tested apart); the
+ * hot loops behind it are in raster_span.c, raster_edge.c,
+ * raster_polygon.c and raster_line.c (raster_int.h says which holds what).
+ *
+ * Tokens in the mode (zfunc, blend_src/blend_dst, logicop) are IRIS GL's
+ * ZF_*, BF_* and LO_* values (irisgl.h).
  */
 #ifndef IGL_RASTER_H
 #define IGL_RASTER_H
 
+#include <stddef.h>
 #include <stdint.h>
 
-#include "context.h"
+/* The IRIS-4D's 24-bit signed z range (getgdesc GD_ZMIN, GD_ZMAX): what
+ * the z-buffer stores. */
+#define IGL_ZMIN (-0x800000L)
+#define IGL_ZMAX 0x7fffffL
 
 /* 8 subpixel bits: vertices are snapped once to 24.8 fixed point. */
 #define IGL_SUBPIXEL_BITS 8
 #define IGL_SUBPIXEL_ONE (1 << IGL_SUBPIXEL_BITS)
+
+struct igl_rect {
+    int left, right, bottom, top;       /* inclusive pixel bounds */
+};
+
+/* Memory the rasterizer reuses between polygons (its edge lists): size
+ * bytes at buf, grown as needed, freed by the owner. */
+struct igl_raster_work {
+    void *buf;
+    size_t size;
+};
 
 /* Where fragments go. */
 struct igl_raster_target {

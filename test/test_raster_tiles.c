@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "irisgl.h"
 #include "pixtest.h"
 
 #define W 67
