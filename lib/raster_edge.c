@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * raster_edge.c - polygon edges: each edge set up at the first row it
- * crosses inside the clip rectangle, and the span of a row between two
- * crossings.
+ * crosses inside the clip rectangle (the span of a row between two
+ * crossings is drawn by fill_between, inline in raster_int.h).
  *
  * Polygons arrive snapped to 24.8 fixed point.  Each edge keeps its
  * crossing with the row's pixel-centre line exactly, as quotient and
@@ -20,13 +20,12 @@
  */
 #include "raster_int.h"
 
-#include <math.h>
 #include <string.h>
 
 int igl_raster_setup_edge(struct edge *e, const struct igl_raster_polygon *p,
                           int a, int b, int inclusive,
                           const struct igl_rect *clip,
-                          const struct channels *ch)
+                          const struct channels *ch, int colours)
 {
     int64_t Xa = p->X[a], Ya = p->Y[a], Xb = p->X[b], Yb = p->Y[b];
     int64_t dy = Yb - Ya, dx = Xb - Xa;
@@ -53,7 +52,7 @@ int igl_raster_setup_edge(struct edge *e, const struct igl_raster_polygon *p,
     e->inv_dy = 1.0 / (double)dy;
     tt = (double)yc * e->inv_dy;
     double row = IGL_SUBPIXEL_ONE * e->inv_dy;
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; colours && k < 4; k++) {
         double ca = bounded(p->color[a][k], ch->max[k]);
         double cb = bounded(p->color[b][k], ch->max[k]);
         e->c[k] = ca + tt * (cb - ca);
@@ -87,54 +86,4 @@ int igl_raster_setup_point(struct edge *e, const struct igl_raster_polygon *p,
         e->c[k] = bounded(p->color[v][k], ch->max[k]);
     e->z = depth(p->z[v]);
     return 1;
-}
-
-/* Fills the part of row j between the crossings of l and r.  Colour and
- * z start at the first pixel centre inside the clip rectangle and step by
- * their gradient along the span; a step is rounded towards zero, so the
- * last pixel never passes the value at the right crossing.  A span that
- * starts left of the tile window has its start advanced by whole steps,
- * which is exactly where the span loops would have brought it. */
-void igl_raster_fill_between(const struct fill *f, int j, const struct edge *l,
-                             const struct edge *r, int inclusive)
-{
-    const struct igl_raster_target *t = f->t;
-    int64_t i0 = ceil_grid(l->xq + (l->xr > 0) - HALF);
-    int64_t i1 = inclusive ? floor_grid(r->xq - HALF) + 1
-                           : ceil_grid(r->xq + (r->xr > 0) - HALF);
-    double xl, width, per_pixel, u0;
-    struct span s;
-    if (i0 < t->clip.left)
-        i0 = t->clip.left;
-    if (i1 > (int64_t)f->win.right + 1)
-        i1 = (int64_t)f->win.right + 1;
-    if (i1 <= i0 || i1 <= f->win.left)
-        return;
-    xl = crossing(l);
-    width = crossing(r) - xl;
-    /* The span's share per pixel, and where its first pixel centre is. */
-    per_pixel = width > 1e-9 ? IGL_SUBPIXEL_ONE / width : 0.0;
-    u0 = ((double)(i0 * IGL_SUBPIXEL_ONE + HALF) - xl) *
-         (per_pixel / IGL_SUBPIXEL_ONE);
-    s.z = z_fixed(l->z + u0 * (r->z - l->z));
-    s.dz = (int64_t)fmax(-0x1p40, fmin(0x1p40, (r->z - l->z) *
-                                                (256.0 * per_pixel)));
-    if (f->m->flat) {
-        memset(s.c, 0, sizeof s.c);
-        memset(s.dc, 0, sizeof s.dc);
-    } else {
-        for (int k = 0; k < 4; k++) {
-            double d = r->c[k] - l->c[k];
-            s.c[k] = color_fixed(l->c[k] + u0 * d, f->ch.scale);
-            s.dc[k] = (int64_t)(d * (f->ch.scale * 65536.0 * per_pixel));
-        }
-    }
-    if (i0 < f->win.left) {
-        int64_t skip = f->win.left - i0;
-        for (int k = 0; k < 4; k++)
-            s.c[k] += skip * s.dc[k];
-        s.z += skip * s.dz;
-        i0 = f->win.left;
-    }
-    f->loop(f, (size_t)j * (size_t)t->width + (size_t)i0, (int)(i1 - i0), &s);
 }

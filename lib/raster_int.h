@@ -6,7 +6,8 @@
  *
  *   raster_span.c     fragments and span loops: the work per pixel
  *                     (the fast loops are listed in raster_spans.def)
- *   raster_edge.c     edges: set-up, and the span between two crossings
+ *   raster_edge.c     edges: set-up at their first row (the span between
+ *                     two crossings, fill_between, is inline below)
  *   raster_polygon.c  polygons: the two-chain walk and the edge table
  *   raster_line.c     lines and points
  *
@@ -19,6 +20,8 @@
 
 #include "irisgl.h"             /* the ZF_*, BF_* and LO_* tokens */
 #include "raster.h"
+
+#include <string.h>
 
 #define HALF (IGL_SUBPIXEL_ONE / 2)
 
@@ -97,9 +100,14 @@ struct channels {
 static inline void channels_init(struct channels *ch,
                                  const struct igl_raster_mode *m)
 {
-    ch->scale = m->index ? 1.0 : 255.0;
-    for (int k = 0; k < 4; k++)
-        ch->max[k] = m->index ? (k ? 0.0 : (double)m->planes) : 1.0;
+    if (!m->index) {
+        ch->scale = 255.0;
+        ch->max[0] = ch->max[1] = ch->max[2] = ch->max[3] = 1.0;
+        return;
+    }
+    ch->scale = 1.0;
+    ch->max[0] = (double)m->planes;
+    ch->max[1] = ch->max[2] = ch->max[3] = 0.0;
 }
 
 static inline double bounded(double v, double max)
@@ -168,7 +176,9 @@ struct edge {
     double inv_dy;              /* 1/dy, to place the crossing cheaply */
 };
 
-static inline void step_edge(struct edge *e)
+/* One row up: the crossing and the depth (all a flat polygon's spans
+ * read), then the colours. */
+static inline void step_edge_z(struct edge *e)
 {
     e->xq += e->sq;
     e->xr += e->sr;
@@ -176,9 +186,14 @@ static inline void step_edge(struct edge *e)
         e->xr -= e->dy;
         e->xq++;
     }
+    e->z += e->dz;
+}
+
+static inline void step_edge(struct edge *e)
+{
+    step_edge_z(e);
     for (int k = 0; k < 4; k++)
         e->c[k] += e->dc[k];
-    e->z += e->dz;
 }
 
 /* Exact order of two crossings on the same row. */
@@ -197,11 +212,12 @@ static inline double crossing(const struct edge *e)
 /* Sets up the edge from vertex a to vertex b (a lower than b) for rows
  * whose centre lies in [Ya, Yb) (half-open) or [Ya, Yb] (inclusive),
  * starting at the first such row inside the clip rectangle; 0 when there
- * is none (raster_edge.c). */
+ * is none.  Without colours (a flat polygon) only the crossing and depth
+ * are set, and the edge must be stepped with step_edge_z (raster_edge.c). */
 int igl_raster_setup_edge(struct edge *e, const struct igl_raster_polygon *p,
                           int a, int b, int inclusive,
                           const struct igl_rect *clip,
-                          const struct channels *ch);
+                          const struct channels *ch, int colours);
 
 /* Inclusive coverage of a horizontal edge lying exactly on a row's centre
  * line: vertex v becomes a crossing of that one row (raster_edge.c). */
@@ -209,9 +225,61 @@ int igl_raster_setup_point(struct edge *e, const struct igl_raster_polygon *p,
                            int v, const struct igl_rect *clip,
                            const struct channels *ch);
 
-/* Draws the part of row j between the crossings of l and r, l's first
- * (raster_edge.c). */
-void igl_raster_fill_between(const struct fill *f, int j, const struct edge *l,
-                             const struct edge *r, int inclusive);
+/* fmax(-lim, fmin(lim, v)) without the library calls: NaN gives lim. */
+static inline double within(double lim, double v)
+{
+    v = v < lim ? v : lim;
+    return v > -lim ? v : -lim;
+}
+
+/* Fills the part of row j between the crossings of l and r.  Colour and
+ * z start at the first pixel centre inside the clip rectangle and step by
+ * their gradient along the span; a step is rounded towards zero, so the
+ * last pixel never passes the value at the right crossing.  A span that
+ * starts left of the tile window has its start advanced by whole steps,
+ * which is exactly where the span loops would have brought it. */
+static inline void fill_between(const struct fill *f, int j,
+                                const struct edge *l, const struct edge *r,
+                                int inclusive)
+{
+    const struct igl_raster_target *t = f->t;
+    int64_t i0 = ceil_grid(l->xq + (l->xr > 0) - HALF);
+    int64_t i1 = inclusive ? floor_grid(r->xq - HALF) + 1
+                           : ceil_grid(r->xq + (r->xr > 0) - HALF);
+    double xl, width, per_pixel, u0;
+    struct span s;
+    if (i0 < t->clip.left)
+        i0 = t->clip.left;
+    if (i1 > (int64_t)f->win.right + 1)
+        i1 = (int64_t)f->win.right + 1;
+    if (i1 <= i0 || i1 <= f->win.left)
+        return;
+    xl = crossing(l);
+    width = crossing(r) - xl;
+    /* The span's share per pixel, and where its first pixel centre is. */
+    per_pixel = width > 1e-9 ? IGL_SUBPIXEL_ONE / width : 0.0;
+    u0 = ((double)(i0 * IGL_SUBPIXEL_ONE + HALF) - xl) *
+         (per_pixel / IGL_SUBPIXEL_ONE);
+    s.z = z_fixed(l->z + u0 * (r->z - l->z));
+    s.dz = (int64_t)within(0x1p40, (r->z - l->z) * (256.0 * per_pixel));
+    if (f->m->flat) {
+        memset(s.c, 0, sizeof s.c);
+        memset(s.dc, 0, sizeof s.dc);
+    } else {
+        for (int k = 0; k < 4; k++) {
+            double d = r->c[k] - l->c[k];
+            s.c[k] = color_fixed(l->c[k] + u0 * d, f->ch.scale);
+            s.dc[k] = (int64_t)(d * (f->ch.scale * 65536.0 * per_pixel));
+        }
+    }
+    if (i0 < f->win.left) {
+        int64_t skip = f->win.left - i0;
+        for (int k = 0; k < 4; k++)
+            s.c[k] += skip * s.dc[k];
+        s.z += skip * s.dz;
+        i0 = f->win.left;
+    }
+    f->loop(f, (size_t)j * (size_t)t->width + (size_t)i0, (int)(i1 - i0), &s);
+}
 
 #endif

@@ -6,7 +6,7 @@
  * walked as two chains of edges, with no table or sorting; any other
  * (concave, self-intersecting) goes through an edge table sorted by first
  * row and an active edge list, filled even-odd.  Each row's spans are
- * drawn by raster_edge.c's igl_raster_fill_between.
+ * drawn by fill_between (raster_int.h).
  */
 #include "raster_int.h"
 
@@ -49,6 +49,9 @@ double igl_raster_area2(const int32_t *X, const int32_t *Y, int n)
 static int y_turns(const struct igl_raster_polygon *p)
 {
     int first = 0, last = 0, turns = 0;
+    /* A triangle rises and falls once unless it has no height. */
+    if (p->n == 3)
+        return p->Y[0] == p->Y[1] && p->Y[1] == p->Y[2] ? 0 : 2;
     for (int i = 0; i < p->n; i++) {
         int32_t a = p->Y[i], b = p->Y[i + 1 < p->n ? i + 1 : 0];
         int d = (b > a) - (b < a);
@@ -85,14 +88,26 @@ static int turns_one_way(const struct igl_raster_polygon *p)
 /* ---- monotone polygons: two chains ------------------------------------- */
 
 /* One side of a y-monotone polygon, walked upwards edge by edge from the
- * lowest vertex (step +1 or -1 around the polygon) to a highest one. */
+ * lowest vertex (step +1 or -1 around the polygon) to a highest one.  A
+ * flat polygon's edges carry no colours (its spans read none). */
 struct chain {
     const struct igl_raster_polygon *p;
     const struct channels *ch;
     int at, step;
+    int colours;
     int32_t ymax;
     struct edge e;
 };
+
+/* The chain's edge one row up. */
+static inline void chain_step(struct chain *ch)
+{
+    if (ch->colours)
+        step_edge(&ch->e);
+    else
+        step_edge_z(&ch->e);
+    ch->e.j0++;
+}
 
 /* Moves to the chain's next edge that crosses a row inside the clip
  * rectangle at or above row j, brought to row j at the earliest (stepped
@@ -102,18 +117,17 @@ static int chain_next(struct chain *ch, int j, int inclusive,
 {
     const struct igl_raster_polygon *p = ch->p;
     while (p->Y[ch->at] != ch->ymax) {
-        int a = ch->at, b = (a + ch->step + p->n) % p->n;
+        int a = ch->at, b = a + ch->step;
+        b = b < 0 ? p->n - 1 : b == p->n ? 0 : b;
         ch->at = b;
         if (p->Y[b] == p->Y[a] ||
-            !igl_raster_setup_edge(&ch->e, p, a, b, inclusive, clip,
-                                   ch->ch) ||
+            !igl_raster_setup_edge(&ch->e, p, a, b, inclusive, clip, ch->ch,
+                                   ch->colours) ||
             ch->e.j1 < j)
             continue;
         /* Inclusive edges share the row of their common vertex. */
-        while (ch->e.j0 < j && ch->e.j0 <= ch->e.j1) {
-            step_edge(&ch->e);
-            ch->e.j0++;
-        }
+        while (ch->e.j0 < j && ch->e.j0 <= ch->e.j1)
+            chain_step(ch);
         if (ch->e.j0 <= ch->e.j1)
             return 1;
     }
@@ -142,33 +156,28 @@ static void fill_monotone(const struct fill *f,
     a.at = b.at = lowest;
     a.step = 1;
     b.step = -1;
+    a.colours = b.colours = !f->m->flat;
     a.ymax = b.ymax = ymax;
     if (!chain_next(&a, first, inclusive, clip) ||
         !chain_next(&b, first, inclusive, clip))
         return;
     for (int j = a.e.j0 > b.e.j0 ? a.e.j0 : b.e.j0; j <= last; j++) {
+        int b_first;
         while (a.e.j1 < j)
             if (!chain_next(&a, j, inclusive, clip))
                 return;
         while (b.e.j1 < j)
             if (!chain_next(&b, j, inclusive, clip))
                 return;
-        while (a.e.j0 < j) {
-            step_edge(&a.e);
-            a.e.j0++;
-        }
-        while (b.e.j0 < j) {
-            step_edge(&b.e);
-            b.e.j0++;
-        }
-        if (crossing_before(&b.e, &a.e))
-            igl_raster_fill_between(f, j, &b.e, &a.e, inclusive);
-        else
-            igl_raster_fill_between(f, j, &a.e, &b.e, inclusive);
-        step_edge(&a.e);
-        step_edge(&b.e);
-        a.e.j0++;
-        b.e.j0++;
+        while (a.e.j0 < j)
+            chain_step(&a);
+        while (b.e.j0 < j)
+            chain_step(&b);
+        b_first = crossing_before(&b.e, &a.e);
+        fill_between(f, j, b_first ? &b.e : &a.e, b_first ? &a.e : &b.e,
+                     inclusive);
+        chain_step(&a);
+        chain_step(&b);
     }
 }
 
@@ -298,7 +307,7 @@ static void fill_table(const struct fill *f, const struct igl_raster_polygon *p,
             b = tmp;
         }
         nedges += igl_raster_setup_edge(&edges[nedges], p, a, b, inclusive,
-                                        &t->clip, &f->ch);
+                                        &t->clip, &f->ch, 1);
     }
     if (nedges == 0)
         return;
@@ -327,10 +336,10 @@ static void fill_table(const struct fill *f, const struct igl_raster_polygon *p,
             continue;
         }
         if (j >= f->win.bottom && inclusive)
-            igl_raster_fill_between(f, j, active[0], active[nactive - 1], 1);
+            fill_between(f, j, active[0], active[nactive - 1], 1);
         else if (j >= f->win.bottom)
             for (int k = 0; k + 1 < nactive; k += 2)
-                igl_raster_fill_between(f, j, active[k], active[k + 1], 0);
+                fill_between(f, j, active[k], active[k + 1], 0);
         for (int k = 0; k < nactive; k++)
             step_edge(active[k]);
     }
