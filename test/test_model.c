@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_model.c - the model-format library (lib/model*.c) through its
+ * test_model.c - the model-format library (lib/model/) through its
  * public API: ADDNORM's normals (outward, Newell, Area, crease angle,
  * tolerance), the ship coordinate, object data and materials.lib readers
  * with their file:line errors, the object data writer and OBJMAKER's
@@ -489,7 +489,7 @@ static void tolerance_decides_what_is_shared(void)
     free(exact);
 }
 
-/* The default of the issue is 1e-4 m. */
+/* The default of docs/format-shipcoord.md is 1e-4 m. */
 static void default_tolerance_is_1e_4(void)
 {
     CHECK(IRISGL_DEFAULT_TOLERANCE == 1e-4, "%g",
