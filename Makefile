@@ -688,5 +688,11 @@ clean:
 
 distclean: clean
 
+# --- make test builds every extra test program: blocks above add to
+# TEST_EXTRA after test-run is written, and make takes a rule's
+# prerequisites where the rule stands, so they are named again here
+test-run: $(TEST_EXTRA)
+# --- end of the test extras ----------------------------------------------
+
 # header dependencies written by -MMD (see DEPFLAGS)
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
