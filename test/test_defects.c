@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base.h"
 #include "harness.h"
 #include "irisgl.h"
 #include "pixtest.h"
