@@ -18,10 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NPLANES 7
-
-/* Keeps points behind (or at) the eye out of the divide. */
-#define W_EPSILON 1e-5
+#define NPLANES IGL_CLIP_PLANES
+#define W_EPSILON IGL_CLIP_W_EPSILON
 
 static double plane_distance(const float p[4], int plane)
 {
@@ -35,18 +33,6 @@ static double plane_distance(const float p[4], int plane)
     case 5: return w - p[2];
     default: return w - W_EPSILON;
     }
-}
-
-unsigned igl_clip_outcode(const float p[4])
-{
-    unsigned code = 0;
-    if (!isfinite(p[0]) || !isfinite(p[1]) || !isfinite(p[2]) ||
-        !isfinite(p[3]))
-        return (1u << NPLANES) - 1;
-    for (int i = 0; i < NPLANES; i++)
-        if (plane_distance(p, i) < 0)
-            code |= 1u << i;
-    return code;
 }
 
 /* Puts a new vertex exactly on the plane it was clipped to.  With huge

@@ -6,7 +6,14 @@
 #ifndef IGL_CLIP_H
 #define IGL_CLIP_H
 
+#include <float.h>
+#include <math.h>
+
 #define IGL_CLIP_MAX_ATTR 8
+#define IGL_CLIP_PLANES 7
+
+/* Keeps points behind (or at) the eye out of the divide. */
+#define IGL_CLIP_W_EPSILON 1e-5
 
 /* A clip-space position with the attributes interpolated along with it
  * (front and back RGBA). */
@@ -21,8 +28,33 @@ struct igl_clip_work {
     long cap[2];
 };
 
-/* Bit i set: outside plane i.  Non-finite positions are outside all. */
-unsigned igl_clip_outcode(const float p[4]);
+/* Bit i set: outside plane i (-x, +x, -y, +y, -z, +z, w epsilon).
+ * Non-finite positions are outside all.  The sums are float: the sign of
+ * a correctly rounded sum of two finite floats is the sign of the exact
+ * sum (a non-zero sum of floats is at least the smallest subnormal, so it
+ * never rounds to zero), so each test agrees with the clipper's double
+ * plane distances. */
+static inline unsigned igl_clip_outcode(const float p[4])
+{
+    float x = p[0], y = p[1], z = p[2], w = p[3];
+    if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(w)))
+        return (1u << IGL_CLIP_PLANES) - 1;
+    return (unsigned)(w + x < 0) | (unsigned)(w - x < 0) << 1 |
+           (unsigned)(w + y < 0) << 2 | (unsigned)(w - y < 0) << 3 |
+           (unsigned)(w + z < 0) << 4 | (unsigned)(w - z < 0) << 5 |
+           (unsigned)((double)w < IGL_CLIP_W_EPSILON) << 6;
+}
+
+/* Whether p is inside every plane: exactly igl_clip_outcode(p) == 0,
+ * since w + x >= 0 and w - x >= 0 say -w <= x <= w, and a finite w at
+ * least epsilon with |x|, |y|, |z| <= w leaves nothing non-finite (NaN
+ * fails every comparison). */
+static inline int igl_clip_inside(const float p[4])
+{
+    float w = p[3];
+    return (fabsf(p[0]) <= w) & (fabsf(p[1]) <= w) & (fabsf(p[2]) <= w) &
+           ((double)w >= IGL_CLIP_W_EPSILON) & (w <= FLT_MAX);
+}
 
 /* Clips polygon in[0..n-1] (nattr attributes each); returns the clipped
  * polygon (inside work, or in itself when nothing needs clipping) and

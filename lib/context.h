@@ -163,6 +163,8 @@ struct igl_light_setup {
     float shininess;
     float alpha;
     int localviewer;
+    int needs_eye;              /* a local light or viewer reads eye points */
+    int twoside;                /* the bound lighting model's TWOSIDE */
     float attenuation[3];       /* constant, linear, quadratic */
     int nterms;
     struct igl_light_term term[MAXLIGHTS];

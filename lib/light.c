@@ -496,6 +496,8 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
     s->shininess = mat->shininess;
     s->alpha = mat->alpha;
     s->localviewer = lm->localviewer;
+    s->needs_eye = lm->localviewer;
+    s->twoside = lm->twoside;
     s->attenuation[0] = lm->attenuation[0];
     s->attenuation[1] = lm->attenuation[1];
     s->attenuation[2] = lm->attenuation2;
@@ -524,6 +526,7 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
             t->halfway[2] += 1.0f;
             normalize3(t->halfway);
         }
+        s->needs_eye |= t->local;
         copy3(t->spot_direction, st->light.light_eye_spot[slot]);
         t->spot_exponent = def->spot_exponent;
         t->spot_cos_cutoff = def->spot_cutoff >= 180.0f || !t->local
@@ -573,6 +576,71 @@ static float local_factor(const struct igl_light_setup *s,
     return f;
 }
 
+/* Adds one light's ambient, diffuse and specular terms to c: the general
+ * case, a local light or a local viewer (unit eye direction v). */
+static void add_term(const struct igl_light_setup *s,
+                     const struct igl_light_term *t, const float eye[3],
+                     const float v[3], const float n[3], float c[3])
+{
+    float l[3], h[3], f = 1.0f, ndl;
+    if (t->local) {
+        f = local_factor(s, t, eye, l);
+        if (f == 0.0f)
+            return;
+    } else {
+        copy3(l, t->direction);
+    }
+    ndl = dot3(n, l);
+    for (int k = 0; k < 3; k++)
+        c[k] += f * t->ambient[k];
+    if (ndl <= 0.0f)
+        return;
+    for (int k = 0; k < 3; k++)
+        c[k] += f * t->diffuse[k] * ndl;
+    if (s->shininess <= 0.0f)
+        return;
+    if (t->local || s->localviewer) {
+        for (int k = 0; k < 3; k++)
+            h[k] = l[k] + v[k];
+        normalize3(h);
+    } else {
+        copy3(h, t->halfway);
+    }
+    float ndh = dot3(n, h);
+    if (ndh > 0.0f) {
+        float sp = f * powf(ndh, s->shininess);
+        for (int k = 0; k < 3; k++)
+            c[k] += t->specular[k] * sp;
+    }
+}
+
+/* The same for an infinite light seen by the infinite viewer: the
+ * factor f of add_term is 1 there, and 1 * x is exactly x, so leaving
+ * the products out gives the same bits. */
+static void add_infinite_term(const struct igl_light_setup *s,
+                              const struct igl_light_term *t,
+                              const float n[3], float c[3])
+{
+    float ndl = dot3(n, t->direction), ndh;
+    c[0] += t->ambient[0];
+    c[1] += t->ambient[1];
+    c[2] += t->ambient[2];
+    if (ndl <= 0.0f)
+        return;
+    c[0] += t->diffuse[0] * ndl;
+    c[1] += t->diffuse[1] * ndl;
+    c[2] += t->diffuse[2] * ndl;
+    if (s->shininess <= 0.0f)
+        return;
+    ndh = dot3(n, t->halfway);
+    if (ndh > 0.0f) {
+        float sp = powf(ndh, s->shininess);
+        c[0] += t->specular[0] * sp;
+        c[1] += t->specular[1] * sp;
+        c[2] += t->specular[2] * sp;
+    }
+}
+
 static void evaluate(const struct igl_light_setup *s, const float eye[3],
                      const float n[3], float out[4])
 {
@@ -586,36 +654,10 @@ static void evaluate(const struct igl_light_setup *s, const float eye[3],
     }
     for (int i = 0; i < s->nterms; i++) {
         const struct igl_light_term *t = &s->term[i];
-        float l[3], h[3], f = 1.0f, ndl;
-        if (t->local) {
-            f = local_factor(s, t, eye, l);
-            if (f == 0.0f)
-                continue;
-        } else {
-            copy3(l, t->direction);
-        }
-        ndl = dot3(n, l);
-        for (int k = 0; k < 3; k++)
-            c[k] += f * t->ambient[k];
-        if (ndl <= 0.0f)
-            continue;
-        for (int k = 0; k < 3; k++)
-            c[k] += f * t->diffuse[k] * ndl;
-        if (s->shininess <= 0.0f)
-            continue;
-        if (t->local || s->localviewer) {
-            for (int k = 0; k < 3; k++)
-                h[k] = l[k] + v[k];
-            normalize3(h);
-        } else {
-            copy3(h, t->halfway);
-        }
-        float ndh = dot3(n, h);
-        if (ndh > 0.0f) {
-            float sp = f * powf(ndh, s->shininess);
-            for (int k = 0; k < 3; k++)
-                c[k] += t->specular[k] * sp;
-        }
+        if (t->local || s->localviewer)
+            add_term(s, t, eye, v, n, c);
+        else
+            add_infinite_term(s, t, n, c);
     }
     out[0] = clamp01(c[0]);
     out[1] = clamp01(c[1]);
@@ -623,15 +665,30 @@ static void evaluate(const struct igl_light_setup *s, const float eye[3],
     out[3] = clamp01(s->alpha);
 }
 
+/* Builds the front setup if it is stale; the back one shares its lights
+ * and lighting model. */
+static const struct igl_light_setup *front_setup(struct igl_context *c,
+                                                 struct igl_state *st)
+{
+    struct igl_lighting *l = &st->light;
+    if (!l->front_setup.valid)
+        build_setup(c, st, &l->front, &l->front_setup);
+    return &l->front_setup;
+}
+
+int igl_light_needs_eye(struct igl_context *c, struct igl_state *st)
+{
+    return front_setup(c, st)->needs_eye;
+}
+
 void igl_light_vertex(struct igl_context *c, struct igl_state *st,
                       const float eye[3], const float normal[3],
                       float front[4], float back[4])
 {
     struct igl_lighting *l = &st->light;
-    if (!l->front_setup.valid)
-        build_setup(c, st, &l->front, &l->front_setup);
-    evaluate(&l->front_setup, eye, normal, front);
-    if (back && igl_light_twoside(c, st)) {
+    const struct igl_light_setup *fs = front_setup(c, st);
+    evaluate(fs, eye, normal, front);
+    if (back && fs->twoside) {
         /* Two-sided lighting lights back faces with the reversed normal
          * and BACKMATERIAL when one is bound. */
         float rn[3] = { -normal[0], -normal[1], -normal[2] };

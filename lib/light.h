@@ -36,6 +36,10 @@ void igl_light_vertex(struct igl_context *c, struct igl_state *st,
                       const float eye[3], const float normal[3],
                       float front[4], float back[4]);
 
+/* Whether lighting reads the vertices' eye-space positions (a local
+ * light or a local viewer); otherwise igl_light_vertex ignores eye. */
+int igl_light_needs_eye(struct igl_context *c, struct igl_state *st);
+
 /* Whether the bound lighting model asks for two-sided lighting. */
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st);
 

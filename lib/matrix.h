@@ -53,13 +53,21 @@ const float (*igl_matrix_modelview(const struct igl_matrices *m))[4];
 void igl_mat4_mul(float out[4][4], const float a[4][4], const float b[4][4]);
 void igl_mat4_identity(float m[4][4]);
 
-/* p' = p M for a point (x, y, z, w). */
+/* p' = p M for a point (x, y, z, w).  Written out column by column so
+ * that compilers do the four columns at once; each column's sum is still
+ * taken in the order x, y, z, w. */
 static inline void igl_mat4_apply(const float m[4][4], const float p[4],
                                   float out[4])
 {
-    for (int j = 0; j < 4; j++)
-        out[j] = p[0] * m[0][j] + p[1] * m[1][j] + p[2] * m[2][j] +
-                 p[3] * m[3][j];
+    float x = p[0], y = p[1], z = p[2], w = p[3];
+    float o0 = x * m[0][0] + y * m[1][0] + z * m[2][0] + w * m[3][0];
+    float o1 = x * m[0][1] + y * m[1][1] + z * m[2][1] + w * m[3][1];
+    float o2 = x * m[0][2] + y * m[1][2] + z * m[2][2] + w * m[3][2];
+    float o3 = x * m[0][3] + y * m[1][3] + z * m[2][3] + w * m[3][3];
+    out[0] = o0;
+    out[1] = o1;
+    out[2] = o2;
+    out[3] = o3;
 }
 
 /* out = m^-1 in double; -1 when m is singular. */

@@ -72,21 +72,32 @@ static int lit_in_rgb(struct igl_context *c, const struct igl_state *st)
     return 1;
 }
 
+/* The vertex's eye-space position, for local lights and viewers. */
+static void eye_point(const struct igl_state *st, const float obj[4],
+                      float eye[3])
+{
+    float e[4];
+    igl_mat4_apply(igl_matrix_modelview(&st->m), obj, e);
+    for (int k = 0; k < 3; k++)
+        eye[k] = e[3] != 0.0f && e[3] != 1.0f ? e[k] / e[3] : e[k];
+}
+
 /* Transforms and colours one vertex.  A polygon vertex without a normal of
- * its own is left pending until its normal is known. */
+ * its own is left pending until its normal is known (and keeps its eye
+ * point for then, whatever lighting is bound by that time). */
 static void make_vertex(struct igl_context *c, struct igl_state *st,
                         const float obj[4], struct igl_vertex *v)
 {
-    igl_matrix_update(&st->m);
+    if (st->m.dirty)
+        igl_matrix_update(&st->m);
     igl_mat4_apply((const float (*)[4])st->m.object_to_clip, obj, v->clip);
     v->pending_normal = 0;
-    if (igl_light_enabled(st) && st->last_attribute == IGL_LAST_NORMAL &&
+    if (st->last_attribute == IGL_LAST_NORMAL && igl_light_enabled(st) &&
         lit_in_rgb(c, st)) {
-        float e[4];
-        igl_mat4_apply(igl_matrix_modelview(&st->m), obj, e);
-        for (int k = 0; k < 3; k++)
-            v->eye[k] = e[3] != 0.0f && e[3] != 1.0f ? e[k] / e[3] : e[k];
-        if (in_polygon(&st->as) && !st->as.normal_since_vertex)
+        int pending = in_polygon(&st->as) && !st->as.normal_since_vertex;
+        if (pending || igl_light_needs_eye(c, st))
+            eye_point(st, obj, v->eye);
+        if (pending)
             v->pending_normal = 1;
         else
             light_with(c, st, v, st->normal);
@@ -112,7 +123,8 @@ static void resolve_pending(struct igl_context *c, struct igl_state *st,
 static int push_vertex(struct igl_context *c, struct igl_assembly *as,
                        const struct igl_vertex *v)
 {
-    if (igl_grow((void **)&as->verts, &as->cap, (size_t)as->count + 1,
+    if ((size_t)as->count >= as->cap &&
+        igl_grow((void **)&as->verts, &as->cap, (size_t)as->count + 1,
                  sizeof *as->verts) < 0) {
         igl_warn(c, as->begun_by ? as->begun_by : "v3f",
                  "out of memory for the polygon's vertices");
@@ -151,19 +163,50 @@ static void cue(const struct igl_state *st, struct igl_raster_mode *m,
 /* Scratch slots for one polygon on its way to the rasterizer. */
 enum { SLOT_CLIP, SLOT_XY, SLOT_Z, SLOT_COLOR };
 
+/* Clips polygon v[0..n-1] with its front (and, two-sided, back) colours;
+ * returns the clipped vertices and their count in *m, or NULL. */
+static const struct igl_clip_vertex *clip_vertices(struct igl_context *c,
+                                                   const struct igl_vertex *v,
+                                                   long n, int twoside,
+                                                   long *m)
+{
+    struct igl_clip_vertex *cv = igl_scratch(c, SLOT_CLIP,
+                                             (size_t)n * sizeof *cv);
+    if (!cv)
+        return NULL;
+    for (long i = 0; i < n; i++) {
+        memcpy(cv[i].p, v[i].clip, sizeof cv[i].p);
+        memcpy(cv[i].a, v[i].front, sizeof v[i].front);
+        if (twoside)
+            memcpy(cv[i].a + 4, v[i].back, sizeof v[i].back);
+    }
+    return igl_clip_polygon(&c->clip_work, cv, n, twoside ? 8 : 4, m);
+}
+
+/* Window position of clip-space point p: snapped x, y and depth z. */
+static void window_point(const struct igl_window_map *map, const float p[4],
+                         int32_t *x, int32_t *y, double *z)
+{
+    double iw = 1.0 / p[3];
+    *x = igl_raster_snap((float)(map->cx + p[0] * iw * map->hx));
+    *y = igl_raster_snap((float)(map->cy + p[1] * iw * map->hy));
+    *z = map->zn + (p[2] * iw + 1.0) * 0.5 * map->zspan;
+}
+
 /* Clips, projects, snaps, culls and fills one polygon.  flat is the index
- * of the vertex whose colour a flat-shaded polygon takes. */
+ * of the vertex whose colour a flat-shaded polygon takes.  A polygon
+ * inside the view volume (most of them) goes straight from its vertices
+ * to the window, with no copy through the clipper. */
 static void emit_polygon(struct igl_context *c, struct igl_window *w,
                          const struct igl_vertex *v, long n, long flat,
                          int oldstyle)
 {
     struct igl_state *st = &w->st;
     int twoside = igl_light_enabled(st) && igl_light_twoside(c, st);
-    int nattr = twoside ? 8 : 4;
     int inclusive = oldstyle && st->oldpolygon;
-    long m;
-    struct igl_clip_vertex *cv;
-    const struct igl_clip_vertex *out;
+    long m = n, least = inclusive ? 1 : 3;
+    int inside = 1;
+    const struct igl_clip_vertex *out = NULL;
     struct igl_raster_target t;
     struct igl_raster_mode mode;
     struct igl_raster_polygon poly;
@@ -173,19 +216,16 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
     float (*col)[4];
     int back;
 
-    if (n < (inclusive ? 1 : 3))
+    if (n < least)
         return;
-    cv = igl_scratch(c, SLOT_CLIP, (size_t)n * sizeof *cv);
-    if (!cv)
-        return;
-    for (long i = 0; i < n; i++) {
-        memcpy(cv[i].p, v[i].clip, sizeof cv[i].p);
-        memcpy(cv[i].a, v[i].front, sizeof v[i].front);
-        if (twoside)
-            memcpy(cv[i].a + 4, v[i].back, sizeof v[i].back);
+    for (long i = 0; i < n; i++)
+        inside &= igl_clip_inside(v[i].clip);
+    if (!inside) {
+        out = clip_vertices(c, v, n, twoside, &m);
+        if (!out)
+            return;
     }
-    out = igl_clip_polygon(&c->clip_work, cv, n, nattr, &m);
-    if (!out || m < (inclusive ? 1 : 3) || m > 0x7fffffffL / 2)
+    if (m < least || m > 0x7fffffffL / 2)
         return;
     X = igl_scratch(c, SLOT_XY, (size_t)m * 2 * sizeof *X);
     Z = igl_scratch(c, SLOT_Z, (size_t)m * sizeof *Z);
@@ -194,12 +234,8 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
         return;
     Y = X + m;
     igl_viewport_map(st, &map);
-    for (long i = 0; i < m; i++) {
-        double iw = 1.0 / out[i].p[3];
-        X[i] = igl_raster_snap((float)(map.cx + out[i].p[0] * iw * map.hx));
-        Y[i] = igl_raster_snap((float)(map.cy + out[i].p[1] * iw * map.hy));
-        Z[i] = map.zn + (out[i].p[2] * iw + 1.0) * 0.5 * map.zspan;
-    }
+    for (long i = 0; i < m; i++)
+        window_point(&map, out ? out[i].p : v[i].clip, &X[i], &Y[i], &Z[i]);
     /* Facing is decided on the snapped coordinates the fill uses:
      * counter-clockwise on the y-up screen is front (backface(3G)). */
     area = igl_raster_area2(X, Y, (int)m);
@@ -207,12 +243,14 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
         return;
     back = twoside && area < 0;
     for (long i = 0; i < m; i++)
-        memcpy(col[i], out[i].a + (back ? 4 : 0), sizeof col[i]);
+        memcpy(col[i], out ? out[i].a + (back ? 4 : 0)
+                           : back ? v[i].back : v[i].front, sizeof col[i]);
     igl_fragment_mode(c, w, &mode, 1, inclusive);
     memcpy(mode.flat_color, back ? v[flat].back : v[flat].front,
            sizeof mode.flat_color);
-    for (long i = 0; i < m; i++)
-        cue(st, &mode, Z[i], col[i]);
+    if (st->depthcue)
+        for (long i = 0; i < m; i++)
+            cue(st, &mode, Z[i], col[i]);
     poly.n = (int)m;
     poly.X = X;
     poly.Y = Y;
