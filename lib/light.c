@@ -439,12 +439,6 @@ void igl_light_lmcolor(struct igl_context *c, long mode)
     w->st.light.lmcolor_mode = (int)mode;
 }
 
-int igl_light_enabled(const struct igl_state *st)
-{
-    return st->m.mode == MVIEWING && st->light.material != 0 &&
-           st->light.lmodel != 0;
-}
-
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st)
 {
     const struct igl_lmodel *lm = def_get(&c->lmodels, st->light.lmodel);

@@ -22,7 +22,11 @@ void igl_light_state_init(struct igl_lighting *l);
 
 /* True when vertices are lit: MVIEWING with a material and an lmodel
  * other than 0 bound (lmbind(3G)). */
-int igl_light_enabled(const struct igl_state *st);
+static inline int igl_light_enabled(const struct igl_state *st)
+{
+    return st->m.mode == MVIEWING && st->light.material != 0 &&
+           st->light.lmodel != 0;
+}
 
 /* lmcolor: a colour command while lighting is on may change the bound
  * material instead of the current colour.  Returns 1 if it did (or was

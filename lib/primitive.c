@@ -35,9 +35,11 @@
 static void eye_normal(struct igl_state *st, const float n[3], float out[3])
 {
     const float (*nm)[3] = (const float (*)[3])st->m.normal_matrix;
+    float x = n[0], y = n[1], z = n[2];
     double len;
-    for (int j = 0; j < 3; j++)
-        out[j] = n[0] * nm[0][j] + n[1] * nm[1][j] + n[2] * nm[2][j];
+    out[0] = x * nm[0][0] + y * nm[1][0] + z * nm[2][0];
+    out[1] = x * nm[0][1] + y * nm[1][1] + z * nm[2][1];
+    out[2] = x * nm[0][2] + y * nm[1][2] + z * nm[2][2];
     /* Normals are renormalised after transformation (scale, NAUTO). */
     len = sqrt((double)out[0] * out[0] + (double)out[1] * out[1] +
                (double)out[2] * out[2]);
@@ -109,29 +111,41 @@ static void make_vertex(struct igl_context *c, struct igl_state *st,
 }
 
 /* Lights the polygon's pending vertices with normal n.  They all came
- * after the last normal, so only vertices since the last call can be
- * pending: each vertex is looked at once. */
+ * after the last normal, so only vertices from pending_from on can be
+ * pending: each vertex is looked at once, and a polygon whose normals
+ * come first (the usual order) has none to look at. */
 static void resolve_pending(struct igl_context *c, struct igl_state *st,
                             const float n[3])
 {
+    if (st->as.pending_from >= st->as.count)
+        return;
     for (long i = st->as.pending_from; i < st->as.count; i++)
         if (st->as.verts[i].pending_normal)
             light_with(c, st, &st->as.verts[i], n);
     st->as.pending_from = st->as.count;
 }
 
-static int push_vertex(struct igl_context *c, struct igl_assembly *as,
-                       const struct igl_vertex *v)
+/* Makes a polygon's next vertex in place at the end of its list. */
+static void polygon_vertex(struct igl_context *c, struct igl_state *st,
+                           const float obj[4])
 {
+    struct igl_assembly *as = &st->as;
+    struct igl_vertex *v;
     if ((size_t)as->count >= as->cap &&
         igl_grow((void **)&as->verts, &as->cap, (size_t)as->count + 1,
                  sizeof *as->verts) < 0) {
+        struct igl_vertex lost;
+        make_vertex(c, st, obj, &lost);
         igl_warn(c, as->begun_by ? as->begun_by : "v3f",
                  "out of memory for the polygon's vertices");
-        return -1;
+        return;
     }
-    as->verts[as->count++] = *v;
-    return 0;
+    v = &as->verts[as->count];
+    make_vertex(c, st, obj, v);
+    /* keeps pending_from at the first vertex that may be pending */
+    if (!v->pending_normal && as->pending_from == as->count)
+        as->pending_from++;
+    as->count++;
 }
 
 /* ---- from clip space to the rasterizer -------------------------------- */
@@ -597,12 +611,12 @@ void igl_prim_vertex(struct igl_context *c, float x, float y, float z,
                  "bgnline, bgnclosedline or bgnpoint (ignored)");
         return;
     }
+    if (in_polygon(&w->st.as)) {
+        polygon_vertex(c, &w->st, obj);
+        return;
+    }
     make_vertex(c, &w->st, obj, &v);
     switch (w->st.as.prim) {
-    case IGL_PRIM_POLYGON:
-    case IGL_PRIM_OLDPOLYGON:
-        push_vertex(c, &w->st.as, &v);
-        break;
     case IGL_PRIM_TMESH:
         tmesh_vertex(c, w, &v);
         break;
@@ -650,9 +664,7 @@ static void old_vertex(struct igl_context *c, struct igl_window *w, float x,
                        float y, float z)
 {
     float obj[4] = { x, y, z, 1.0f };
-    struct igl_vertex v;
-    make_vertex(c, &w->st, obj, &v);
-    push_vertex(c, &w->st.as, &v);
+    polygon_vertex(c, &w->st, obj);
     set_cpos(&w->st, x, y, z);
 }
 
