@@ -112,17 +112,38 @@ static void make_vertex(struct igl_context *c, struct igl_state *st,
 
 /* Lights the polygon's pending vertices with normal n.  They all came
  * after the last normal, so only vertices from pending_from on can be
- * pending: each vertex is looked at once, and a polygon whose normals
- * come first (the usual order) has none to look at. */
-static void resolve_pending(struct igl_context *c, struct igl_state *st,
-                            const float n[3])
+ * pending: each vertex is looked at once.  When lighting reads no eye
+ * points, a vertex's colour depends only on n and the state, so the
+ * first one lit gives the colour of the others (one surface normal
+ * before a polygon's vertices). */
+static void light_pending(struct igl_context *c, struct igl_state *st,
+                          const float n[3])
 {
-    if (st->as.pending_from >= st->as.count)
-        return;
-    for (long i = st->as.pending_from; i < st->as.count; i++)
-        if (st->as.verts[i].pending_normal)
-            light_with(c, st, &st->as.verts[i], n);
+    struct igl_vertex *first = NULL;
+    int alike = !igl_light_needs_eye(c, st);
+    for (long i = st->as.pending_from; i < st->as.count; i++) {
+        struct igl_vertex *v = &st->as.verts[i];
+        if (!v->pending_normal)
+            continue;
+        if (first && alike) {
+            memcpy(v->front, first->front, sizeof v->front);
+            memcpy(v->back, first->back, sizeof v->back);
+            v->pending_normal = 0;
+        } else {
+            light_with(c, st, v, n);
+            first = v;
+        }
+    }
     st->as.pending_from = st->as.count;
+}
+
+/* A polygon whose normals come before its vertices (the usual order)
+ * has nothing pending. */
+static inline void resolve_pending(struct igl_context *c,
+                                   struct igl_state *st, const float n[3])
+{
+    if (st->as.pending_from < st->as.count)
+        light_pending(c, st, n);
 }
 
 /* Makes a polygon's next vertex in place at the end of its list. */
