@@ -151,17 +151,18 @@ static void polygon_vertex(struct igl_context *c, struct igl_state *st,
                            const float obj[4])
 {
     struct igl_assembly *as = &st->as;
-    struct igl_vertex *v;
-    if ((size_t)as->count >= as->cap &&
-        igl_grow((void **)&as->verts, &as->cap, (size_t)as->count + 1,
-                 sizeof *as->verts) < 0) {
+    struct igl_vertex *v = as->verts;
+    if ((size_t)as->count >= as->cap)
+        v = igl_grow(as->verts, &as->cap, (size_t)as->count + 1, sizeof *v);
+    if (!v) {
         struct igl_vertex lost;
         make_vertex(c, st, obj, &lost);
         igl_warn(c, as->begun_by ? as->begun_by : "v3f",
                  "out of memory for the polygon's vertices");
         return;
     }
-    v = &as->verts[as->count];
+    as->verts = v;
+    v += as->count;
     make_vertex(c, st, obj, v);
     /* keeps pending_from at the first vertex that may be pending */
     if (!v->pending_normal && as->pending_from == as->count)
@@ -555,6 +556,19 @@ void igl_prim_swaptmesh(struct igl_context *c)
     }
 }
 
+/* Room for the four vertex registers of a mesh or strip; 0 or -1. */
+static int hold_four(struct igl_assembly *as)
+{
+    struct igl_vertex *verts;
+
+    if (as->cap >= 4)
+        return 0;
+    if (!(verts = igl_grow(as->verts, &as->cap, 4, sizeof *verts)))
+        return -1;
+    as->verts = verts;
+    return 0;
+}
+
 /* bgntmesh(3G): two vertex registers; each new vertex makes a triangle
  * with them and replaces the older one (swaptmesh: the newer).  Every
  * triangle keeps the first one's rotation, and flat shading takes the
@@ -564,8 +578,7 @@ static void tmesh_vertex(struct igl_context *c, struct igl_window *w,
 {
     struct igl_assembly *as = &w->st.as;
     if (as->emitted < 2) {
-        if (as->cap < 4 && igl_grow((void **)&as->verts, &as->cap, 4,
-                                    sizeof *as->verts) < 0)
+        if (hold_four(as) < 0)
             return;
         as->verts[as->emitted++] = *v;
         return;
@@ -593,8 +606,7 @@ static void qstrip_vertex(struct igl_context *c, struct igl_window *w,
 {
     struct igl_assembly *as = &w->st.as;
     long slot = as->emitted < 4 ? as->emitted : 2 + (as->emitted & 1);
-    if (as->cap < 4 && igl_grow((void **)&as->verts, &as->cap, 4,
-                                sizeof *as->verts) < 0)
+    if (hold_four(as) < 0)
         return;
     as->verts[slot] = *v;
     as->emitted++;
