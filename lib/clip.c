@@ -18,6 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base.h"
+
 #define NPLANES IGL_CLIP_PLANES
 #define W_EPSILON IGL_CLIP_W_EPSILON
 
@@ -67,14 +69,11 @@ static void interpolate(struct igl_clip_vertex *out,
 
 static int reserve(struct igl_clip_work *w, int i, long n)
 {
-    if (n <= w->cap[i])
-        return 0;
-    long cap = n < 64 ? 64 : n * 2;
-    void *p = realloc(w->buf[i], (size_t)cap * sizeof *w->buf[i]);
-    if (!p)
+    struct igl_clip_vertex *buf = igl_grow(w->buf[i], &w->cap[i], (size_t)n,
+                                           sizeof *buf);
+    if (!buf)
         return -1;
-    w->buf[i] = p;
-    w->cap[i] = cap;
+    w->buf[i] = buf;
     return 0;
 }
 

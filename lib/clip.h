@@ -8,6 +8,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 #define IGL_CLIP_MAX_ATTR 8
 #define IGL_CLIP_PLANES 7
@@ -25,7 +26,7 @@ struct igl_clip_vertex {
 /* Buffers the clipper reuses between polygons (owned by the caller). */
 struct igl_clip_work {
     struct igl_clip_vertex *buf[2];
-    long cap[2];
+    size_t cap[2];
 };
 
 /* Bit i set: outside plane i (-x, +x, -y, +y, -z, +z, w epsilon).

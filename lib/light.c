@@ -19,7 +19,6 @@
 #include "light.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "matrix.h"
@@ -93,23 +92,24 @@ static void *def_get(const struct igl_deftable *t, long index)
     return (char *)t->defs + (size_t)index * t->elem_size;
 }
 
-/* Makes room for index (indices are shorts, so at most 32768 entries). */
+/* Makes room for index (lmdef takes indices up to 65535).  Both arrays
+ * grow alike from the same capacity, so they keep the same length. */
 static void *def_slot(struct igl_deftable *t, long deftype, long index)
 {
     if (index >= t->count) {
-        long n = index + 1 > 2 * t->count ? index + 1 : 2 * t->count;
-        size_t es = elem_size_for(deftype);
-        void *defs = realloc(t->defs, (size_t)n * es);
+        size_t es = elem_size_for(deftype), ndefs = (size_t)t->count,
+               nflags = (size_t)t->count;
+        void *defs = igl_grow(t->defs, &ndefs, (size_t)index + 1, es);
         unsigned char *defined;
         if (!defs)
             return NULL;
         t->defs = defs;
-        defined = realloc(t->defined, (size_t)n);
+        defined = igl_grow(t->defined, &nflags, ndefs, 1);
         if (!defined)
             return NULL;
-        memset(defined + t->count, 0, (size_t)(n - t->count));
+        memset(defined + t->count, 0, nflags - (size_t)t->count);
         t->defined = defined;
-        t->count = n;
+        t->count = (long)ndefs;
         t->elem_size = es;
     }
     return (char *)t->defs + (size_t)index * t->elem_size;
