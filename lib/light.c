@@ -570,8 +570,8 @@ static float local_factor(const struct igl_light_setup *s,
     return f;
 }
 
-/* Adds one light's ambient, diffuse and specular terms to c: the general
- * case, a local light or a local viewer (unit eye direction v). */
+/* Adds one light's ambient, diffuse and specular terms to c, for any
+ * light and viewer (v: the unit eye direction). */
 static void add_term(const struct igl_light_setup *s,
                      const struct igl_light_term *t, const float eye[3],
                      const float v[3], const float n[3], float c[3])
@@ -635,8 +635,28 @@ static void add_infinite_term(const struct igl_light_setup *s,
     }
 }
 
-static void evaluate(const struct igl_light_setup *s, const float eye[3],
-                     const float n[3], float out[4])
+/* Each channel of the colour is clamped to 0..1. */
+static inline void clamped(const float c[3], float alpha, float out[4])
+{
+    out[0] = clamp01(c[0]);
+    out[1] = clamp01(c[1]);
+    out[2] = clamp01(c[2]);
+    out[3] = clamp01(alpha);
+}
+
+/* The colour under infinite lights and the infinite viewer only, its
+ * sums kept in registers. */
+static void evaluate_infinite(const struct igl_light_setup *s,
+                              const float n[3], float out[4])
+{
+    float c[3] = { s->base[0], s->base[1], s->base[2] };
+    for (int i = 0; i < s->nterms; i++)
+        add_infinite_term(s, &s->term[i], n, c);
+    clamped(c, s->alpha, out);
+}
+
+static void evaluate_any(const struct igl_light_setup *s, const float eye[3],
+                         const float n[3], float out[4])
 {
     float c[3] = { s->base[0], s->base[1], s->base[2] };
     float v[3] = { 0, 0, 1 };
@@ -646,17 +666,18 @@ static void evaluate(const struct igl_light_setup *s, const float eye[3],
         v[2] = -eye[2];
         normalize3(v);
     }
-    for (int i = 0; i < s->nterms; i++) {
-        const struct igl_light_term *t = &s->term[i];
-        if (t->local || s->localviewer)
-            add_term(s, t, eye, v, n, c);
-        else
-            add_infinite_term(s, t, n, c);
-    }
-    out[0] = clamp01(c[0]);
-    out[1] = clamp01(c[1]);
-    out[2] = clamp01(c[2]);
-    out[3] = clamp01(s->alpha);
+    for (int i = 0; i < s->nterms; i++)
+        add_term(s, &s->term[i], eye, v, n, c);
+    clamped(c, s->alpha, out);
+}
+
+static void evaluate(const struct igl_light_setup *s, const float eye[3],
+                     const float n[3], float out[4])
+{
+    if (s->needs_eye)
+        evaluate_any(s, eye, n, out);
+    else
+        evaluate_infinite(s, n, out);
 }
 
 /* Builds the front setup if it is stale; the back one shares its lights
