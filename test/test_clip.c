@@ -15,6 +15,7 @@
 #include "irisgl.h"
 #include "pixtest.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -941,6 +942,45 @@ static void clip_outcodes(void)
           igl_clip_outcode(nan));
 }
 
+/* Every outcode bit against the plane distances worked out here in
+ * double (w + x < 0 for -x, ..., w < 1e-5 for the eye plane; anything
+ * non-finite outside all), and the inside test against "no bit", over
+ * every combination of edge values: exact plane hits, signed zeros,
+ * subnormals, the eye epsilon and its neighbours, the float range's
+ * ends, infinities and NaN. */
+static void clip_outcode_edges(void)
+{
+    const float vals[] = { 0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.75f, 1e-5f,
+                           nextafterf(1e-5f, 0), nextafterf(1e-5f, 1),
+                           1e-45f, -1e-45f, 3e38f, -FLT_MAX, INFINITY,
+                           -INFINITY, NAN };
+    const int nv = (int)(sizeof vals / sizeof vals[0]);
+    long wrong = 0, wrong_inside = 0, inside = 0;
+    for (int a = 0; a < nv; a++)
+        for (int b = 0; b < nv; b++)
+            for (int c = 0; c < nv; c++)
+                for (int d = 0; d < nv; d++) {
+                    float p[4] = { vals[a], vals[b], vals[c], vals[d] };
+                    double x = p[0], y = p[1], z = p[2], w = p[3];
+                    unsigned want = 0;
+                    if (!isfinite(x) || !isfinite(y) || !isfinite(z) ||
+                        !isfinite(w))
+                        want = 0x7f;
+                    else
+                        want = (w + x < 0) | (w - x < 0) << 1 |
+                               (w + y < 0) << 2 | (w - y < 0) << 3 |
+                               (w + z < 0) << 4 | (w - z < 0) << 5 |
+                               (w - 1e-5 < 0) << 6;
+                    wrong += igl_clip_outcode(p) != want;
+                    wrong_inside += igl_clip_inside(p) != (want == 0);
+                    inside += want == 0;
+                }
+    CHECK(wrong == 0, "%ld outcodes differ from the double planes", wrong);
+    CHECK(wrong_inside == 0, "%ld inside tests differ from no outcode bit",
+          wrong_inside);
+    CHECK(inside > 100, "test setup: only %ld points inside", inside);
+}
+
 int main(void)
 {
     TEST_RUN(near_plane_against_hand_clipped);
@@ -958,5 +998,6 @@ int main(void)
     TEST_RUN(clip_huge_w);
     TEST_RUN(clip_extreme_inside);
     TEST_RUN(clip_outcodes);
+    TEST_RUN(clip_outcode_edges);
     return test_finish();
 }
