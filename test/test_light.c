@@ -837,6 +837,52 @@ static void surface_normal_after_vertices(void)
     winclose(gid);
 }
 
+/* A local light reads each vertex's own eye point, so one normal after a
+ * polygon's vertices still lights them differently: the light over the
+ * bottom-left corner gives N.L = 1 there and 1/sqrt(33) at the far corner
+ * (L = (-4, -4, 1)).  The Figure 4.4 rule gives each vertex the normal
+ * that follows, so the picture equals the one with that normal before
+ * every vertex. */
+static void surface_normal_after_vertices_local_light(void)
+{
+    unsigned after[16][16];
+    long gid = lit_window();
+    long differ = 0;
+    bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
+         LIGHT_DEF(POSITION, -2, -2, 1, 1));
+    shademodel(GOURAUD);
+    czclear(0xff000000UL, getgdesc(GD_ZMAX));
+    current_normal(0, 0.6, 0.8);
+    bgnpolygon();
+    square_vertices(0);
+    nrm(0, 0, 1);
+    endpolygon();
+    for (int y = 0; y < 16; y++)
+        for (int x = 0; x < 16; x++)
+            after[y][x] = fx_pixel(8 + x, 8 + y);
+    CHECK((after[0][0] & 0xff) > 0.85 * 255, "near corner %#x, want about 1",
+          after[0][0]);
+    CHECK((after[15][15] & 0xff) < 0.35 * 255,
+          "far corner %#x, want about 1/sqrt(33)", after[15][15]);
+    czclear(0xff000000UL, getgdesc(GD_ZMAX));
+    bgnpolygon();
+    nrm(0, 0, 1);
+    vtx(-2, -2, 0);
+    nrm(0, 0, 1);
+    vtx(2, -2, 0);
+    nrm(0, 0, 1);
+    vtx(2, 2, 0);
+    nrm(0, 0, 1);
+    vtx(-2, 2, 0);
+    endpolygon();
+    for (int y = 0; y < 16; y++)
+        for (int x = 0; x < 16; x++)
+            differ += fx_pixel(8 + x, 8 + y) != after[y][x];
+    CHECK(differ == 0, "%ld pixels differ from normals before each vertex",
+          differ);
+    winclose(gid);
+}
+
 /* An old-style polygon with a normal before each of its four vertices. */
 static void vertex_normal_polygon(const double p[4][2], const double n[4][3])
 {
@@ -966,6 +1012,7 @@ int main(void)
     TEST_RUN(lmcolor_modes);
     TEST_RUN(twoside_backmaterial);
     TEST_RUN(surface_normal_after_vertices);
+    TEST_RUN(surface_normal_after_vertices_local_light);
     TEST_RUN(vertex_normal_polygon_unchanged);
     TEST_RUN(flat_takes_last_vertex);
     return test_finish();
