@@ -197,7 +197,7 @@ static void cue(const struct igl_state *st, struct igl_raster_mode *m,
 }
 
 /* Scratch slots for one polygon on its way to the rasterizer. */
-enum { SLOT_CLIP, SLOT_XY, SLOT_Z, SLOT_COLOR };
+enum { SLOT_CLIP, SLOT_WINDOW };
 
 /* Clips polygon v[0..n-1] with its front (and, two-sided, back) colours;
  * returns the clipped vertices and their count in *m, or NULL. */
@@ -263,11 +263,13 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
     }
     if (m < least || m > 0x7fffffffL / 2)
         return;
-    X = igl_scratch(c, SLOT_XY, (size_t)m * 2 * sizeof *X);
-    Z = igl_scratch(c, SLOT_Z, (size_t)m * sizeof *Z);
-    col = igl_scratch(c, SLOT_COLOR, (size_t)m * sizeof *col);
-    if (!X || !Z || !col)
+    /* one block: colours, then depths, then x and y (each aligned) */
+    col = igl_scratch(c, SLOT_WINDOW,
+                      (size_t)m * (sizeof *col + sizeof *Z + 2 * sizeof *X));
+    if (!col)
         return;
+    Z = (double *)(col + m);
+    X = (int32_t *)(Z + m);
     Y = X + m;
     igl_viewport_map(st, &map);
     for (long i = 0; i < m; i++)
