@@ -19,7 +19,6 @@
 #include "light.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "matrix.h"
@@ -93,23 +92,24 @@ static void *def_get(const struct igl_deftable *t, long index)
     return (char *)t->defs + (size_t)index * t->elem_size;
 }
 
-/* Makes room for index (indices are shorts, so at most 32768 entries). */
+/* Makes room for index (lmdef takes indices up to 65535).  Both arrays
+ * grow alike from the same capacity, so they keep the same length. */
 static void *def_slot(struct igl_deftable *t, long deftype, long index)
 {
     if (index >= t->count) {
-        long n = index + 1 > 2 * t->count ? index + 1 : 2 * t->count;
-        size_t es = elem_size_for(deftype);
-        void *defs = realloc(t->defs, (size_t)n * es);
+        size_t es = elem_size_for(deftype), ndefs = (size_t)t->count,
+               nflags = (size_t)t->count;
+        void *defs = igl_grow(t->defs, &ndefs, (size_t)index + 1, es);
         unsigned char *defined;
         if (!defs)
             return NULL;
         t->defs = defs;
-        defined = realloc(t->defined, (size_t)n);
+        defined = igl_grow(t->defined, &nflags, ndefs, 1);
         if (!defined)
             return NULL;
-        memset(defined + t->count, 0, (size_t)(n - t->count));
+        memset(defined + t->count, 0, nflags - (size_t)t->count);
         t->defined = defined;
-        t->count = n;
+        t->count = (long)ndefs;
         t->elem_size = es;
     }
     return (char *)t->defs + (size_t)index * t->elem_size;
@@ -439,12 +439,6 @@ void igl_light_lmcolor(struct igl_context *c, long mode)
     w->st.light.lmcolor_mode = (int)mode;
 }
 
-int igl_light_enabled(const struct igl_state *st)
-{
-    return st->m.mode == MVIEWING && st->light.material != 0 &&
-           st->light.lmodel != 0;
-}
-
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st)
 {
     const struct igl_lmodel *lm = def_get(&c->lmodels, st->light.lmodel);
@@ -496,6 +490,8 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
     s->shininess = mat->shininess;
     s->alpha = mat->alpha;
     s->localviewer = lm->localviewer;
+    s->needs_eye = lm->localviewer;
+    s->twoside = lm->twoside;
     s->attenuation[0] = lm->attenuation[0];
     s->attenuation[1] = lm->attenuation[1];
     s->attenuation[2] = lm->attenuation2;
@@ -524,6 +520,7 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
             t->halfway[2] += 1.0f;
             normalize3(t->halfway);
         }
+        s->needs_eye |= t->local;
         copy3(t->spot_direction, st->light.light_eye_spot[slot]);
         t->spot_exponent = def->spot_exponent;
         t->spot_cos_cutoff = def->spot_cutoff >= 180.0f || !t->local
@@ -573,8 +570,93 @@ static float local_factor(const struct igl_light_setup *s,
     return f;
 }
 
-static void evaluate(const struct igl_light_setup *s, const float eye[3],
-                     const float n[3], float out[4])
+/* Adds one light's ambient, diffuse and specular terms to c, for any
+ * light and viewer (v: the unit eye direction). */
+static void add_term(const struct igl_light_setup *s,
+                     const struct igl_light_term *t, const float eye[3],
+                     const float v[3], const float n[3], float c[3])
+{
+    float l[3], h[3], f = 1.0f, ndl;
+    if (t->local) {
+        f = local_factor(s, t, eye, l);
+        if (f == 0.0f)
+            return;
+    } else {
+        copy3(l, t->direction);
+    }
+    ndl = dot3(n, l);
+    for (int k = 0; k < 3; k++)
+        c[k] += f * t->ambient[k];
+    if (ndl <= 0.0f)
+        return;
+    for (int k = 0; k < 3; k++)
+        c[k] += f * t->diffuse[k] * ndl;
+    if (s->shininess <= 0.0f)
+        return;
+    if (t->local || s->localviewer) {
+        for (int k = 0; k < 3; k++)
+            h[k] = l[k] + v[k];
+        normalize3(h);
+    } else {
+        copy3(h, t->halfway);
+    }
+    float ndh = dot3(n, h);
+    if (ndh > 0.0f) {
+        float sp = f * powf(ndh, s->shininess);
+        for (int k = 0; k < 3; k++)
+            c[k] += t->specular[k] * sp;
+    }
+}
+
+/* The same for an infinite light seen by the infinite viewer: the
+ * factor f of add_term is 1 there, and 1 * x is exactly x, so leaving
+ * the products out gives the same bits. */
+static void add_infinite_term(const struct igl_light_setup *s,
+                              const struct igl_light_term *t,
+                              const float n[3], float c[3])
+{
+    float ndl = dot3(n, t->direction), ndh;
+    c[0] += t->ambient[0];
+    c[1] += t->ambient[1];
+    c[2] += t->ambient[2];
+    if (ndl <= 0.0f)
+        return;
+    c[0] += t->diffuse[0] * ndl;
+    c[1] += t->diffuse[1] * ndl;
+    c[2] += t->diffuse[2] * ndl;
+    if (s->shininess <= 0.0f)
+        return;
+    ndh = dot3(n, t->halfway);
+    if (ndh > 0.0f) {
+        float sp = powf(ndh, s->shininess);
+        c[0] += t->specular[0] * sp;
+        c[1] += t->specular[1] * sp;
+        c[2] += t->specular[2] * sp;
+    }
+}
+
+/* Each channel of the colour is clamped to 0..1. */
+static inline void clamped(const float c[3], float alpha, float out[4])
+{
+    out[0] = clamp01(c[0]);
+    out[1] = clamp01(c[1]);
+    out[2] = clamp01(c[2]);
+    out[3] = clamp01(alpha);
+}
+
+/* The colour under infinite lights and the infinite viewer only, its
+ * sums kept in registers. */
+static void evaluate_infinite(const struct igl_light_setup *s,
+                              const float n[3], float out[4])
+{
+    float c[3] = { s->base[0], s->base[1], s->base[2] };
+    for (int i = 0; i < s->nterms; i++)
+        add_infinite_term(s, &s->term[i], n, c);
+    clamped(c, s->alpha, out);
+}
+
+static void evaluate_any(const struct igl_light_setup *s, const float eye[3],
+                         const float n[3], float out[4])
 {
     float c[3] = { s->base[0], s->base[1], s->base[2] };
     float v[3] = { 0, 0, 1 };
@@ -584,43 +666,34 @@ static void evaluate(const struct igl_light_setup *s, const float eye[3],
         v[2] = -eye[2];
         normalize3(v);
     }
-    for (int i = 0; i < s->nterms; i++) {
-        const struct igl_light_term *t = &s->term[i];
-        float l[3], h[3], f = 1.0f, ndl;
-        if (t->local) {
-            f = local_factor(s, t, eye, l);
-            if (f == 0.0f)
-                continue;
-        } else {
-            copy3(l, t->direction);
-        }
-        ndl = dot3(n, l);
-        for (int k = 0; k < 3; k++)
-            c[k] += f * t->ambient[k];
-        if (ndl <= 0.0f)
-            continue;
-        for (int k = 0; k < 3; k++)
-            c[k] += f * t->diffuse[k] * ndl;
-        if (s->shininess <= 0.0f)
-            continue;
-        if (t->local || s->localviewer) {
-            for (int k = 0; k < 3; k++)
-                h[k] = l[k] + v[k];
-            normalize3(h);
-        } else {
-            copy3(h, t->halfway);
-        }
-        float ndh = dot3(n, h);
-        if (ndh > 0.0f) {
-            float sp = f * powf(ndh, s->shininess);
-            for (int k = 0; k < 3; k++)
-                c[k] += t->specular[k] * sp;
-        }
-    }
-    out[0] = clamp01(c[0]);
-    out[1] = clamp01(c[1]);
-    out[2] = clamp01(c[2]);
-    out[3] = clamp01(s->alpha);
+    for (int i = 0; i < s->nterms; i++)
+        add_term(s, &s->term[i], eye, v, n, c);
+    clamped(c, s->alpha, out);
+}
+
+static void evaluate(const struct igl_light_setup *s, const float eye[3],
+                     const float n[3], float out[4])
+{
+    if (s->needs_eye)
+        evaluate_any(s, eye, n, out);
+    else
+        evaluate_infinite(s, n, out);
+}
+
+/* Builds the front setup if it is stale; the back one shares its lights
+ * and lighting model. */
+static const struct igl_light_setup *front_setup(struct igl_context *c,
+                                                 struct igl_state *st)
+{
+    struct igl_lighting *l = &st->light;
+    if (!l->front_setup.valid)
+        build_setup(c, st, &l->front, &l->front_setup);
+    return &l->front_setup;
+}
+
+int igl_light_needs_eye(struct igl_context *c, struct igl_state *st)
+{
+    return front_setup(c, st)->needs_eye;
 }
 
 void igl_light_vertex(struct igl_context *c, struct igl_state *st,
@@ -628,10 +701,9 @@ void igl_light_vertex(struct igl_context *c, struct igl_state *st,
                       float front[4], float back[4])
 {
     struct igl_lighting *l = &st->light;
-    if (!l->front_setup.valid)
-        build_setup(c, st, &l->front, &l->front_setup);
-    evaluate(&l->front_setup, eye, normal, front);
-    if (back && igl_light_twoside(c, st)) {
+    const struct igl_light_setup *fs = front_setup(c, st);
+    evaluate(fs, eye, normal, front);
+    if (back && fs->twoside) {
         /* Two-sided lighting lights back faces with the reversed normal
          * and BACKMATERIAL when one is bound. */
         float rn[3] = { -normal[0], -normal[1], -normal[2] };
