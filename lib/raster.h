@@ -52,10 +52,10 @@ struct igl_raster_target {
     struct igl_rect tile;
 };
 
-/* How fragments are made.  Build it with igl_frame_mode (frame.h), which
- * fills every field from the window's state; whoever draws pixels (text,
- * arcs, ...) goes through it, so indices, masks, logic ops, patterns and
- * drawing modes apply to everything alike. */
+/* How fragments are made.  Build it with igl_fragment_mode (fragment.h),
+ * which fills every field from the window's state; whoever draws pixels
+ * (text, arcs, ...) goes through it, so indices, masks, logic ops,
+ * patterns and drawing modes apply to everything alike. */
 struct igl_raster_mode {
     int flat;                   /* one colour for the whole primitive */
     /* Colours: r, g, b, a in 0..1 in an RGB target; in a colour-index
