@@ -329,13 +329,16 @@ demo-run: all
 BENCH_DIR     := $(BUILD)/bench
 BENCH_RESULTS ?= bench/results
 FIGURES_DIR   ?= out/figures
-BENCH_COMMON_OBJ := $(BENCH_DIR)/bench_util.o $(BENCH_DIR)/strokefont.o
+BENCH_COMMON_OBJ := $(BENCH_DIR)/bench_util.o $(BENCH_DIR)/strokefont.o \
+                    $(BENCH_DIR)/chartkit.o
 # the banner prints how the library and the benches were compiled
 BENCH_DEFS := -DBENCH_CC='"$(CC)"' -DBENCH_CFLAGS='"$(strip $(ALL_CFLAGS))"'
 # the thesis-scene bench draws through the renderer's cmd/scene.h
 BENCH_SCENE := $(and $(wildcard cmd/scene.h),$(wildcard cmd/scene.c),$(BENCH_DIR)/scenerate)
 FIGURE_SRC  := $(wildcard bench/fig_*.c)
-BENCH_BIN   := $(BENCH_DIR)/polyrate $(BENCH_SCENE)
+# the side-by-side bench and the sweep draw the bridge scene too
+BENCH_SBS   := $(if $(BENCH_SCENE),$(BENCH_DIR)/sidebyside $(BENCH_DIR)/sweep)
+BENCH_BIN   := $(BENCH_DIR)/polyrate $(BENCH_SCENE) $(BENCH_SBS)
 
 .PHONY: bench bench-quick figures bench-build
 bench-build: $(BENCH_BIN)
@@ -361,6 +364,7 @@ BENCH_NO_SCENE := echo "bench: no cmd/scene.c yet: thesis-scene bench skipped"
 bench: $(BENCH_BIN)
 	$(BENCH_DIR)/polyrate -o $(BENCH_RESULTS)
 	$(if $(BENCH_SCENE),$(BENCH_SCENE) -o $(BENCH_RESULTS),@$(BENCH_NO_SCENE))
+	$(if $(BENCH_SBS),$(BENCH_DIR)/sidebyside -o $(BENCH_RESULTS),@$(BENCH_NO_SCENE))
 	sh bench/speed_table.sh --update README.md docs/irisrender.md
 
 # the speed figures of README.md and docs/irisrender.md, from the results
@@ -378,6 +382,49 @@ figures: $(BENCH_DIR)/figures $(TOOLBIN)/irisrender ships
 
 # the tests run the bench programs' --help, so make test builds them too
 test-run: $(BENCH_BIN) $(BENCH_DIR)/figures
+
+# --- side by side with Mesa's llvmpipe, the targets, the scaling sweep ------
+#
+#   make bench-mesa   installs libosmesa6-dev (as `make deps` installs
+#                     packages), builds the side-by-side bench with OSMesa
+#                     and runs it: the same scenes through libirisgl and
+#                     llvmpipe, interleaved, and the speed targets
+#   make bench-sweep  frame time against polygons, image size and threads
+#
+# Without OSMesa sidebyside still builds and runs libirisgl's side and the
+# targets that need no llvmpipe (`make bench` runs it); the normal build
+# and `make test` never need OSMesa.  bench/README.md.
+
+OSMESA_LIBS := $(shell $(PKG_CONFIG) --libs osmesa 2>/dev/null)
+# the OSMesa build is another object, so installing OSMesa rebuilds it
+SBS_MESA_OBJ := $(if $(OSMESA_LIBS),$(BENCH_DIR)/sbs_mesa_osmesa.o,\
+                     $(BENCH_DIR)/sbs_mesa.o)
+SBS_OBJ := $(BENCH_DIR)/sbs_scenes.o $(BENCH_DIR)/sbs_chart.o $(SBS_MESA_OBJ)
+
+$(BENCH_DIR)/sbs_mesa_osmesa.o: bench/sbs_mesa.c $(wildcard bench/*.h cmd/scene.h) \
+        include/irisgl.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) -Icmd -DBENCH_HAVE_OSMESA \
+	    $(shell $(PKG_CONFIG) --cflags osmesa 2>/dev/null) $(BENCH_DEFS) \
+	    $(ALL_CFLAGS) -c $< -o $@
+
+$(BENCH_DIR)/sidebyside $(BENCH_DIR)/sweep: $(BENCH_DIR)/%: $(BENCH_DIR)/%.o \
+        $(SBS_OBJ) $(BENCH_COMMON_OBJ) $(CMD_COMMON_OBJ) $(LIB_A)
+	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS) \
+	    $(OSMESA_LIBS)
+
+.PHONY: bench-mesa bench-mesa-run bench-sweep
+bench-mesa:
+	@$(MAKE) --no-print-directory deps DEB_PACKAGES=libosmesa6-dev
+	@$(MAKE) --no-print-directory bench-mesa-run
+
+bench-mesa-run: $(BENCH_DIR)/sidebyside
+	$(if $(OSMESA_LIBS),,$(error no OSMesa found by pkg-config after installing libosmesa6-dev))
+	$(BENCH_DIR)/sidebyside -o $(BENCH_RESULTS) --images out/sidebyside
+
+bench-sweep: $(BENCH_DIR)/sweep
+	$(BENCH_DIR)/sweep -o $(BENCH_RESULTS)
+# --- end of the side-by-side bench
 
 # --- fuzz targets (test/fuzz/) ---------------------------------------------
 #

@@ -48,17 +48,32 @@ uint64_t bench_frame_checksum(void);
  * 0xAABBGGRR as irisgl_get_framebuffer gives it). */
 long bench_covered_pixels(unsigned int background);
 
-/* Prints CPU model, core count, compiler and flags, one "# " line each,
- * so the numbers that follow can be read against their machine. */
+/* Prints CPU model, core count, the library's threads, compiler and
+ * flags, one "# " line each, so the numbers that follow can be read
+ * against their machine. */
 void bench_print_machine(FILE *fp);
 
 /* CPU model name from /proc/cpuinfo, for CSV columns. */
 const char *bench_cpu_model(void);
 int bench_cpu_count(void);
 
+/* The library's thread count, through irisgl_set_threads and
+ * irisgl_get_threads when the library has them (bench_can_thread() 1);
+ * without them the library draws on one thread, bench_set_threads does
+ * nothing and bench_threads() is 1. */
+int bench_can_thread(void);
+void bench_set_threads(int n);
+int bench_threads(void);
+
 /* Opens the output file dir/name for writing, creating dir; exits with a
  * message on failure (a bench that cannot record its results failed). */
 FILE *bench_open_result(const char *dir, const char *name);
+
+/* The last case of every bench's option loop: --help or -h prints usage
+ * on stdout and exits 0 (GNU); anything else is "prog: unknown option
+ * 'arg'" and the usage on stderr, exit 2. */
+void bench_help_or_bad_option(const char *prog, const char *arg,
+                              const char *usage) __attribute__((noreturn));
 
 /* Prints "bench: FAIL ..." on stderr and exits 1. */
 void bench_fail(const char *fmt, ...)

@@ -116,8 +116,9 @@ void bench_print_machine(FILE *fp)
     char version[12] = "";
     gversion(version);
     fprintf(fp, "# machine: %s, %d logical cores (/proc/cpuinfo); "
-                "single-threaded, one core used\n",
-            bench_cpu_model(), bench_cpu_count());
+                "libirisgl drawing on %d thread%s\n",
+            bench_cpu_model(), bench_cpu_count(), bench_threads(),
+            bench_threads() == 1 ? "" : "s");
 #ifdef __VERSION__
     fprintf(fp, "# compiler: %s (%s)\n", BENCH_CC, __VERSION__);
 #else
@@ -125,6 +126,31 @@ void bench_print_machine(FILE *fp)
 #endif
     fprintf(fp, "# flags (library and bench): %s\n", BENCH_CFLAGS);
     fprintf(fp, "# library: libirisgl %s\n", version);
+}
+
+/* Referenced weakly, under names of their own so that the header's
+ * declarations (when the library has them) cannot clash: the bench then
+ * builds and runs against a library without them. */
+extern void bench_irisgl_set_threads(int n)
+    __asm__("irisgl_set_threads") __attribute__((weak));
+extern int bench_irisgl_get_threads(void)
+    __asm__("irisgl_get_threads") __attribute__((weak));
+
+int bench_can_thread(void)
+{
+    return bench_irisgl_set_threads != NULL &&
+           bench_irisgl_get_threads != NULL;
+}
+
+void bench_set_threads(int n)
+{
+    if (bench_can_thread())
+        bench_irisgl_set_threads(n);
+}
+
+int bench_threads(void)
+{
+    return bench_can_thread() ? bench_irisgl_get_threads() : 1;
 }
 
 FILE *bench_open_result(const char *dir, const char *name)
@@ -138,6 +164,17 @@ FILE *bench_open_result(const char *dir, const char *name)
     if (!fp)
         bench_fail("cannot write %s: %s", path, strerror(errno));
     return fp;
+}
+
+void bench_help_or_bad_option(const char *prog, const char *arg,
+                              const char *usage)
+{
+    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        fputs(usage, stdout);
+        exit(0);
+    }
+    fprintf(stderr, "%s: unknown option '%s'\n%s", prog, arg, usage);
+    exit(2);
 }
 
 void bench_fail(const char *fmt, ...)

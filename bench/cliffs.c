@@ -117,6 +117,7 @@ int main(int argc, char **argv)
     static const int fans[] = {10000, 20000, 40000, 80000};
     int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
 
+    bench_set_threads(1);       /* timed in this thread's CPU time */
     bench_print_machine(stdout);
     open_window();
     printf("%-6s %8s %11s   growth from N/2 (2 linear, 4 quadratic)\n",

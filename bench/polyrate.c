@@ -515,14 +515,8 @@ static void parse_args(int argc, char **argv, struct options *o)
             o->runs = atoi(argv[++i]);
         else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc)
             o->only = argv[++i];
-        else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(usage, stdout);       /* GNU: help on stdout, exit 0 */
-            exit(0);
-        } else {
-            fprintf(stderr, "polyrate: unknown option '%s'\n%s", argv[i],
-                    usage);
-            exit(2);
-        }
+        else
+            bench_help_or_bad_option("polyrate", argv[i], usage);
     }
     if (o->runs < 5 || o->runs > MAX_RUNS)
         bench_fail("--runs must be 5..64 (a median of at least 5)");
@@ -538,6 +532,9 @@ int main(int argc, char **argv)
     char chart[4096];
 
     parse_args(argc, argv, &o);
+    /* timed in this thread's CPU time: this thread must do all the
+     * drawing (sidebyside and sweep measure threads) */
+    bench_set_threads(1);
     open_window();
     for (int s = 0; s < N_SIZES; s++)
         for (int v = 0; v < 2; v++)

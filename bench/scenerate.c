@@ -167,14 +167,8 @@ static void parse_args(int argc, char **argv, struct options *o)
             o->runs = atoi(argv[++i]);
         else if (argv[i][0] != '-')
             o->scene = argv[i];
-        else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(usage, stdout);       /* GNU: help on stdout, exit 0 */
-            exit(0);
-        } else {
-            fprintf(stderr, "scenerate: unknown option '%s'\n%s", argv[i],
-                    usage);
-            exit(2);
-        }
+        else
+            bench_help_or_bad_option("scenerate", argv[i], usage);
     }
     if (o->runs < 5 || o->runs > MAX_RUNS || o->frames < 1)
         bench_fail("--runs must be 5..64 and --frames at least 1");
@@ -221,6 +215,9 @@ int main(int argc, char **argv)
     static struct scene_result res[N_VARIANTS];
 
     parse_args(argc, argv, &o);
+    /* timed in this thread's CPU time: this thread must do all the
+     * drawing (sidebyside and sweep measure threads) */
+    bench_set_threads(1);
     s = open_scene(&o);
     orig = *s;
     printf("# scenerate: %s, %dx%d, %zu polygons a frame (ocean included); "
