@@ -40,6 +40,10 @@ struct options {
 static struct sbs_scene scenes[SBS_N_SCENES];
 static struct sbs_result results[SBS_N_SCENES][SBS_N_ENGINES];
 static double secs[SBS_N_SCENES][SBS_N_ENGINES][MAX_RUNS];
+/* libirisgl on one thread: its thread CPU time too, the measure polyrate
+ * and scenerate use (all its drawing is on this thread) */
+static double cpu1[SBS_N_SCENES][MAX_RUNS];
+static double cpu1_total, wall1_total;
 static int frames_per_run[SBS_N_SCENES];
 static int engine_on[SBS_N_ENGINES];
 
@@ -124,6 +128,16 @@ static double sbs_ratio_to_mesa(int s, int e)
     return m->ms_med / r->ms_med;
 }
 
+/* The same from the fastest run of each: on a busy machine the least
+ * disturbed runs. */
+static double best_ratio_to_mesa(int s, int e)
+{
+    const struct sbs_result *m = &results[s][SBS_MESA], *r = &results[s][e];
+    if (sbs_ratio_to_mesa(s, e) <= 0 || r->ms_min <= 0)
+        return 0;
+    return m->ms_min / r->ms_min;
+}
+
 static void run_engine(int s, int e, int frames)
 {
     if (e == SBS_MESA)
@@ -159,12 +173,18 @@ static void timed_runs(const struct options *o, FILE *runs)
     for (int i = 0; i < o->runs; i++)
         for (int s = 0; s < SBS_N_SCENES; s++)
             for (int e = 0; e < SBS_N_ENGINES; e++) {
-                double t0;
+                double t0, c0;
                 if (!engine_on[e])
                     continue;
+                c0 = bench_cpu_now();
                 t0 = bench_now();
                 run_engine(s, e, frames_per_run[s]);
                 secs[s][e][i] = (bench_now() - t0) / frames_per_run[s];
+                if (e == SBS_IRIS_1) {
+                    cpu1[s][i] = (bench_cpu_now() - c0) / frames_per_run[s];
+                    cpu1_total += cpu1[s][i] * frames_per_run[s];
+                    wall1_total += secs[s][e][i] * frames_per_run[s];
+                }
                 fprintf(runs, "%s,%s,%d,%d,%d,%.6f\n", scenes[s].key,
                         sbs_engine_name(e), results[s][e].threads, i,
                         frames_per_run[s], secs[s][e][i]);
@@ -183,6 +203,8 @@ static void summarise(const struct options *o)
             r->ms_max = 1e3 * secs[s][e][o->runs - 1];
             r->polys_s = scenes[s].polys / (r->ms_med * 1e-3);
             r->measured = 1;
+            if (e == SBS_IRIS_1)
+                r->cpu_ms_med = 1e3 * bench_median(cpu1[s], o->runs);
         }
 }
 
@@ -258,37 +280,43 @@ static void compare_pictures(const struct options *o)
 
 static void print_table(FILE *csv)
 {
-    printf("%-12s %-16s %3s %10s %22s %13s %9s %9s %s\n", "scene", "engine",
-           "thr", "ms/frame", "[min - max]", "polys/s", "x5,500", "vs llvm",
-           "picture");
+    printf("%-12s %-10s %3s %10s %22s %11s %8s %7s %7s %s\n", "scene",
+           "engine", "thr", "ms/frame", "[min - max]", "polys/s", "x5,500",
+           "vs llvm", "(best)", "picture");
     fputs("scene,engine,threads,polys_per_frame,ms_median,ms_min,ms_max,"
-          "polys_per_s,ratio_to_5500,ratio_to_llvmpipe,psnr_db,cpu\n", csv);
+          "polys_per_s,ratio_to_5500,ratio_to_llvmpipe,best_ratio,psnr_db,"
+          "cpu_ms_median,cpu\n", csv);
     for (int s = 0; s < SBS_N_SCENES; s++)
         for (int e = 0; e < SBS_N_ENGINES; e++) {
             const struct sbs_result *r = &results[s][e];
-            char range[48], vs[16] = "", pic[48] = "";
+            char range[48], vs[16] = "", best[16] = "", pic[48] = "";
             double ratio = sbs_ratio_to_mesa(s, e);
+            double b = best_ratio_to_mesa(s, e);
             if (!r->measured)
                 continue;
             snprintf(range, sizeof range, "[%.3f - %.3f]", r->ms_min,
                      r->ms_max);
-            if (ratio > 0)
+            if (ratio > 0) {
                 snprintf(vs, sizeof vs, "%.2fx", ratio);
+                snprintf(best, sizeof best, "%.2fx", b);
+            }
             if (e == SBS_MESA)
                 snprintf(pic, sizeof pic, "PSNR %.1f dB, %.2f%% px off",
                          r->psnr, 100 * r->off);
             else if (e == SBS_IRIS_N)
                 snprintf(pic, sizeof pic, "%s 1 thread",
                          r->same_as_one ? "identical to" : "DIFFERS from");
-            printf("%-12s %-16s %3d %10.3f %22s %13.0f %8.3gx %9s %s\n",
+            printf("%-12s %-10s %3d %10.3f %22s %11.0f %7.3gx %7s %7s %s\n",
                    scenes[s].key, sbs_engine_name(e), r->threads, r->ms_med,
                    range, r->polys_s, r->polys_s / THESIS_POLYS_PER_S, vs,
-                   pic);
-            fprintf(csv, "%s,%s,%d,%ld,%.4f,%.4f,%.4f,%.0f,%.1f,%.3f,%.2f,"
-                         "\"%s\"\n", scenes[s].key, sbs_engine_name(e),
-                    r->threads, scenes[s].polys, r->ms_med, r->ms_min,
-                    r->ms_max, r->polys_s, r->polys_s / THESIS_POLYS_PER_S,
-                    ratio, e == SBS_MESA ? r->psnr : 0.0, bench_cpu_model());
+                   best, pic);
+            fprintf(csv, "%s,%s,%d,%ld,%.4f,%.4f,%.4f,%.0f,%.1f,%.3f,%.3f,"
+                         "%.2f,%.4f,\"%s\"\n", scenes[s].key,
+                    sbs_engine_name(e), r->threads, scenes[s].polys,
+                    r->ms_med, r->ms_min, r->ms_max, r->polys_s,
+                    r->polys_s / THESIS_POLYS_PER_S, ratio, b,
+                    e == SBS_MESA ? r->psnr : 0.0, r->cpu_ms_med,
+                    bench_cpu_model());
         }
 }
 
@@ -298,34 +326,38 @@ static void target_row(const char *what, double goal, double got,
     char g[32], m[32];
     snprintf(g, sizeof g, "%.3g%s", goal, unit);
     if (why_not) {
-        printf("%-52s %12s %14s  not measured (%s)\n", what, g, "-", why_not);
+        printf("%-58s %9s %11s  not measured (%s)\n", what, g, "-", why_not);
         return;
     }
     snprintf(m, sizeof m, "%.3g%s", got, unit);
-    printf("%-52s %12s %14s  %s (%.0f%%)\n", what, g, m,
+    printf("%-58s %9s %11s  %s (%.0f%%)\n", what, g, m,
            got >= goal ? "MET" : "NOT MET", 100 * got / goal);
 }
 
 static void print_targets(int n)
 {
-    static const char *what[] = { "ship scene vs llvmpipe", "100k small "
-                                  "triangles vs llvmpipe",
-                                  "fill-bound quads vs llvmpipe" };
+    static const char *what[] = { "ship scene", "100k small triangles",
+                                  "fill-bound quads" };
+    /* without threads in the library its one thread stands in */
+    int e = engine_on[SBS_IRIS_N] ? SBS_IRIS_N : SBS_IRIS_1;
     const char *no_mesa = engine_on[SBS_MESA] ? NULL
                           : "no OSMesa: make bench-mesa";
     const char *no_n = engine_on[SBS_IRIS_N] ? NULL
-                       : "library draws on one thread";
+                       : "the library draws on one thread";
+    const struct sbs_result *q1 = &results[3][SBS_IRIS_1];
     char label[96];
-    printf("\n# targets (this machine, %d threads where a thread count "
-           "is not named)\n%-52s %12s %14s  %s\n", n, "target", "goal",
-           "measured", "");
+    printf("\n# targets, medians (this machine)\n%-58s %9s %11s  %s\n",
+           "target", "goal", "measured", "");
     for (int s = 0; s < 3; s++) {
-        snprintf(label, sizeof label, "%s, both %d threads", what[s], n);
-        target_row(label, s == 0 ? 5 : 2, sbs_ratio_to_mesa(s, SBS_IRIS_N),
-                   "x", no_mesa ? no_mesa : no_n);
+        snprintf(label, sizeof label, "%s: libirisgl %dT vs llvmpipe %dT",
+                 what[s], results[s][e].threads, results[s][SBS_MESA].threads);
+        target_row(label, s == 0 ? 5 : 2, sbs_ratio_to_mesa(s, e), "x",
+                   no_mesa);
     }
-    target_row("lit Gouraud z 100-px quads, one thread", 2e6,
-               results[3][SBS_IRIS_1].polys_s, "/s", NULL);
+    target_row("lit Gouraud z 100-px quads, 1 thread (wall)", 2e6,
+               q1->polys_s, "/s", NULL);
+    target_row("lit Gouraud z 100-px quads, 1 thread (thread CPU)", 2e6,
+               scenes[3].polys / (q1->cpu_ms_med * 1e-3), "/s", NULL);
     snprintf(label, sizeof label, "lit Gouraud z 100-px quads, %d threads", n);
     target_row(label, 3.6e6, results[3][SBS_IRIS_N].polys_s, "/s", no_n);
     snprintf(label, sizeof label, "ship scene, 1 to %d threads", n);
@@ -388,8 +420,10 @@ int main(int argc, char **argv)
     compare_pictures(&o);
     print_table(csv);
     print_targets(o.threads);
-    printf("# timed runs: %.1f s wall, %.1f s CPU of this process; spread "
-           "(max/min) is the noise of this machine\n", w0, c0);
+    printf("# timed runs: %.1f s wall, %.1f s CPU of this process (all its "
+           "threads); libirisgl's one-thread runs got %.0f%% of a core "
+           "(thread CPU / wall): the rest went to other programs\n", w0, c0,
+           wall1_total > 0 ? 100 * cpu1_total / wall1_total : 0.0);
     fclose(csv);
     fclose(runs);
     snprintf(path, sizeof path, "%s/%s", o.outdir,
