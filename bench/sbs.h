@@ -46,6 +46,7 @@ struct sbs_scene {
     /* the engines' own handles */
     long iris_gid;
     unsigned int mesa_list; /* display list or vertex buffer */
+    unsigned int *mesa_px;  /* the RGBA buffer OSMesa draws it into */
 };
 
 /* Geometry of the synthetic scenes (fixed seed: the same every run). */
@@ -75,10 +76,14 @@ const unsigned int *sbs_iris_pixels(struct sbs_scene *sc);
 /* 1 if built with OSMesa.  sbs_mesa_init sets LP_NUM_THREADS (unless
  * the environment has it) before the context is made; returns 0 or -1. */
 int sbs_mesa_available(void);
-int sbs_mesa_init(int threads, int width, int height);
+int sbs_mesa_init(int threads);
 const char *sbs_mesa_renderer(void);
 int sbs_mesa_threads(void);
 void sbs_mesa_setup(struct sbs_scene *sc);
+/* Makes sc's buffer current (untimed: sbs_mesa_frames does it too). */
+void sbs_mesa_bind(struct sbs_scene *sc);
+/* Frees what sbs_mesa_setup made (sbs_scene_free calls it). */
+void sbs_mesa_release(struct sbs_scene *sc);
 void sbs_mesa_frames(struct sbs_scene *sc, int first, int frames);
 /* Same layout as sbs_iris_pixels. */
 const unsigned int *sbs_mesa_pixels(struct sbs_scene *sc);

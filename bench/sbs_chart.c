@@ -123,44 +123,50 @@ static float sweep_x(const struct ck_panel *p, const struct xscale *xs,
            (p->x1 - p->x0 - 40);
 }
 
-static void sweep_panel(const struct ck_panel *p, const struct sbs_point *pts,
-                        int n, int axis, const char *title)
+static void point_label(const struct ck_panel *p, const struct sbs_point *q,
+                        float x, int k)
 {
-    static const char *const labels[] = { "0.1MS", "1MS", "10MS", "100MS",
-                                          "1S", "10S" };
-    static const struct ck_rgb line = { 90, 180, 110 },
+    char label[32];
+    if (q->axis == SWEEP_POLYGONS)
+        snprintf(label, sizeof label, q->x >= 1e6 ? "%.0fM" : "%.0fK",
+                 q->x >= 1e6 ? q->x / 1e6 : q->x / 1e3);
+    else if (q->axis == SWEEP_PIXELS)
+        snprintf(label, sizeof label, "%dX%d", q->width, q->height);
+    else
+        snprintf(label, sizeof label, "%.0f", q->x);
+    ck_colour(text);
+    font_text_centred(x, p->y0 - 18 - 14 * (k % 2) *
+                      (q->axis == SWEEP_PIXELS), 10, label);
+}
+
+/* One engine's line: median points joined, min-max through each, and
+ * (libirisgl) the proportional growth from its first point. */
+static void sweep_line(const struct ck_panel *p, const struct xscale *xs,
+                       const struct sbs_point *pts, int n, int axis, int mesa)
+{
+    static const struct ck_rgb line[2] = { { 90, 180, 110 },
+                                           { 232, 150, 60 } },
                                ideal = { 240, 210, 80 };
-    struct xscale xs = { 1e300, -1e300, axis != SWEEP_THREADS };
     const struct sbs_point *first = NULL;
     float px = 0, py = 0;
-    ck_log_axes(p, labels, title);
-    for (int i = 0; i < n; i++)
-        if (pts[i].axis == axis) {
-            double v = xs.log ? log10(pts[i].x) : pts[i].x;
-            xs.lo = v < xs.lo ? v : xs.lo;
-            xs.hi = v > xs.hi ? v : xs.hi;
-            if (!first)
-                first = &pts[i];
-        }
-    if (!first)
-        return;
-    if (xs.hi <= xs.lo)
-        xs.hi = xs.lo + 1;
     for (int i = 0, k = 0; i < n; i++) {
         const struct sbs_point *q = &pts[i];
-        char label[32];
         float x, y;
-        double grow;
-        if (q->axis != axis)
+        if (q->axis != axis || q->mesa != mesa)
             continue;
-        x = sweep_x(p, &xs, q->x);
+        if (!first)
+            first = q;
+        x = sweep_x(p, xs, q->x);
         y = ck_y(p, q->ms_med);
-        /* proportional growth from the first point (1/n for threads) */
-        grow = axis == SWEEP_THREADS ? first->x / q->x : q->x / first->x;
-        ck_colour(ideal);
-        rectf(x - 3, ck_y(p, first->ms_med * grow) - 1, x + 3,
-              ck_y(p, first->ms_med * grow) + 1);
-        ck_colour(line);
+        if (!mesa) {
+            double grow = axis == SWEEP_THREADS ? first->x / q->x
+                                                : q->x / first->x;
+            float yi = ck_y(p, first->ms_med * grow);
+            ck_colour(ideal);
+            rectf(x - 4, yi - 1, x + 4, yi + 1);
+            point_label(p, q, x, k);
+        }
+        ck_colour(line[mesa]);
         linewidth(2);
         if (k++ > 0) {
             move2(px, py);
@@ -172,17 +178,28 @@ static void sweep_panel(const struct ck_panel *p, const struct sbs_point *pts,
         linewidth(1);
         px = x;
         py = y;
-        if (axis == SWEEP_POLYGONS)
-            snprintf(label, sizeof label, q->x >= 1e6 ? "%.0fM" : "%.0fK",
-                     q->x >= 1e6 ? q->x / 1e6 : q->x / 1e3);
-        else if (axis == SWEEP_PIXELS)
-            snprintf(label, sizeof label, "%dX%d", q->width, q->height);
-        else
-            snprintf(label, sizeof label, "%.0f", q->x);
-        ck_colour(text);
-        font_text_centred(x, p->y0 - 18 - 14 * (k % 2) *
-                          (axis == SWEEP_PIXELS), 10, label);
     }
+}
+
+static void sweep_panel(const struct ck_panel *p, const struct sbs_point *pts,
+                        int n, int axis, const char *title)
+{
+    static const char *const labels[] = { "0.1MS", "1MS", "10MS", "100MS",
+                                          "1S", "10S" };
+    struct xscale xs = { 1e300, -1e300, axis != SWEEP_THREADS };
+    ck_log_axes(p, labels, title);
+    for (int i = 0; i < n; i++)
+        if (pts[i].axis == axis) {
+            double v = xs.log ? log10(pts[i].x) : pts[i].x;
+            xs.lo = v < xs.lo ? v : xs.lo;
+            xs.hi = v > xs.hi ? v : xs.hi;
+        }
+    if (xs.hi < xs.lo)
+        return;
+    if (xs.hi == xs.lo)
+        xs.hi = xs.lo + 1;
+    sweep_line(p, &xs, pts, n, axis, 1);
+    sweep_line(p, &xs, pts, n, axis, 0);
 }
 
 int sbs_chart_sweep(const struct sbs_point *pts, int n, const char *title,
@@ -205,9 +222,10 @@ int sbs_chart_sweep(const struct sbs_point *pts, int n, const char *title,
     RGBcolor(240, 210, 80);
     rectf(40, 40, 46, 42);
     ck_colour(text);
-    font_text(56, 36, 12, "YELLOW: PROPORTIONAL GROWTH FROM THE FIRST POINT "
-              "(1/N FOR THREADS)   GREEN: MEDIAN FRAME TIME, LINE: MIN-MAX");
-    snprintf(sub, sizeof sub, "%s, %d LOGICAL CORES; LIBIRISGL, LIT GOURAUD "
+    font_text(56, 36, 12, "YELLOW: PROPORTIONAL TO LIBIRISGL'S FIRST POINT "
+              "(1/N FOR THREADS)   GREEN: LIBIRISGL   ORANGE: LLVMPIPE   "
+              "BARS: MIN-MAX");
+    snprintf(sub, sizeof sub, "%s, %d LOGICAL CORES; LIT GOURAUD "
              "Z-BUFFERED, WALL TIME PER FRAME, LOG SCALE",
              bench_cpu_model(), bench_cpu_count());
     ck_titles(SW_H, title, sub);

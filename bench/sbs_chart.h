@@ -33,14 +33,16 @@ enum sbs_axis { SWEEP_POLYGONS, SWEEP_PIXELS, SWEEP_THREADS, SWEEP_N_AXES };
 
 struct sbs_point {
     int axis;
+    int mesa;                   /* 0 libirisgl, 1 llvmpipe */
+    int threads;                /* that the engine drew on */
     double x;                   /* polygons, pixels or threads */
     int width, height;
     double ms_med, ms_min, ms_max;
 };
 
-/* Frame time against each axis (log-log; threads linear across), with
- * the line of proportional growth (1/n for threads) from the first
- * point. */
+/* Frame time against each axis (log-log; threads linear across), a line
+ * per engine, with the line of proportional growth (1/n for threads)
+ * from libirisgl's first point. */
 int sbs_chart_sweep(const struct sbs_point *pts, int n, const char *title,
                     const char *path);
 

@@ -13,7 +13,7 @@
 #ifndef BENCH_HAVE_OSMESA
 
 int sbs_mesa_available(void) { return 0; }
-int sbs_mesa_init(int threads, int width, int height)
+int sbs_mesa_init(int threads)
 {
     (void)threads, (void)width, (void)height;
     return -1;
@@ -49,8 +49,9 @@ void sbs_mesa_done(void) {}
 #define PI 3.14159265358979323846
 
 static OSMesaContext ctx;
-static unsigned int *colour;        /* the context's RGBA buffer */
-static int buf_w, buf_h, lp_threads;
+static unsigned int first_buffer[16];  /* until a scene binds its own */
+static const struct sbs_scene *bound;  /* whose buffer is current */
+static int lp_threads;
 static char renderer[160];
 
 int sbs_mesa_available(void)
@@ -60,7 +61,7 @@ int sbs_mesa_available(void)
 
 /* LP_NUM_THREADS and GALLIUM_DRIVER are read when the first context is
  * made: set them first, unless the user already did. */
-int sbs_mesa_init(int threads, int width, int height)
+int sbs_mesa_init(int threads)
 {
     char n[16];
     const char *env;
@@ -72,12 +73,7 @@ int sbs_mesa_init(int threads, int width, int height)
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx)
         return -1;
-    colour = malloc((size_t)width * (size_t)height * sizeof *colour);
-    if (!colour)
-        bench_fail("out of memory");
-    buf_w = width;
-    buf_h = height;
-    if (!OSMesaMakeCurrent(ctx, colour, GL_UNSIGNED_BYTE, width, height))
+    if (!OSMesaMakeCurrent(ctx, first_buffer, GL_UNSIGNED_BYTE, 4, 4))
         return -1;
     snprintf(renderer, sizeof renderer, "%s", (const char *)glGetString(GL_RENDERER));
     return 0;
@@ -98,23 +94,38 @@ void sbs_mesa_done(void)
     if (ctx)
         OSMesaDestroyContext(ctx);
     ctx = NULL;
-    free(colour);
-    colour = NULL;
+    bound = NULL;
 }
 
-static void bind_buffer_size(const struct sbs_scene *sc)
+/* Each scene draws into its own RGBA buffer (OSMesa keeps a framebuffer
+ * per size); a cleared and finished frame makes sure its depth buffer
+ * exists before anything is timed. */
+void sbs_mesa_bind(struct sbs_scene *sc)
 {
-    if (sc->width != buf_w || sc->height != buf_h) {
-        unsigned int *p = realloc(colour, (size_t)sc->width *
-                                  (size_t)sc->height * sizeof *colour);
-        if (!p)
-            bench_fail("out of memory");
-        colour = p;
-        buf_w = sc->width;
-        buf_h = sc->height;
+    if (bound == sc)
+        return;
+    OSMesaMakeCurrent(ctx, sc->mesa_px, GL_UNSIGNED_BYTE, sc->width,
+                      sc->height);
+    glViewport(0, 0, sc->width, sc->height);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    bound = sc;
+}
+
+void sbs_mesa_release(struct sbs_scene *sc)
+{
+    if (!sc->mesa_px)
+        return;
+    if (bound == sc) {
+        OSMesaMakeCurrent(ctx, first_buffer, GL_UNSIGNED_BYTE, 4, 4);
+        bound = NULL;
     }
-    OSMesaMakeCurrent(ctx, colour, GL_UNSIGNED_BYTE, buf_w, buf_h);
-    glViewport(0, 0, buf_w, buf_h);
+    if (sc->kind == SBS_SHIPS)
+        glDeleteLists(sc->mesa_list, (GLsizei)sc->ships->nmodels);
+    else
+        glDeleteBuffers(1, &sc->mesa_list);
+    free(sc->mesa_px);
+    sc->mesa_px = NULL;
 }
 
 /* ---- the ship scene ---------------------------------------------------- */
@@ -312,9 +323,9 @@ static void mesa_mesh_frame(const struct sbs_scene *sc)
 
 /* ---- both --------------------------------------------------------------- */
 
-static void common_state(const struct sbs_scene *sc)
+static void common_state(struct sbs_scene *sc)
 {
-    bind_buffer_size(sc);
+    sbs_mesa_bind(sc);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     glEnable(GL_DEPTH_TEST);
@@ -330,7 +341,11 @@ static void common_state(const struct sbs_scene *sc)
 
 void sbs_mesa_setup(struct sbs_scene *sc)
 {
-    bind_buffer_size(sc);
+    sc->mesa_px = malloc((size_t)sc->width * (size_t)sc->height *
+                         sizeof *sc->mesa_px);
+    if (!sc->mesa_px)
+        bench_fail("out of memory for a %dx%d frame", sc->width, sc->height);
+    sbs_mesa_bind(sc);
     if (sc->kind == SBS_SHIPS)
         record_ship_lists(sc);
     else
@@ -354,9 +369,9 @@ void sbs_mesa_frames(struct sbs_scene *sc, int first, int frames)
 
 const unsigned int *sbs_mesa_pixels(struct sbs_scene *sc)
 {
-    bind_buffer_size(sc);
-    glFinish();
-    return colour;      /* RGBA bytes = 0xAABBGGRR, bottom row first */
+    if (bound == sc)
+        glFinish();
+    return sc->mesa_px; /* RGBA bytes = 0xAABBGGRR, bottom row first */
 }
 
 #endif

@@ -150,6 +150,7 @@ void sbs_load_ships(struct sbs_scene *sc, const char *path)
 
 void sbs_scene_free(struct sbs_scene *sc)
 {
+    sbs_mesa_release(sc);
     if (sc->iris_gid > 0)
         winclose(sc->iris_gid);
     sc->iris_gid = 0;

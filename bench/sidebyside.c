@@ -176,6 +176,8 @@ static void timed_runs(const struct options *o, FILE *runs)
                 double t0, c0;
                 if (!engine_on[e])
                     continue;
+                if (e == SBS_MESA)
+                    sbs_mesa_bind(&scenes[s]);
                 c0 = bench_cpu_now();
                 t0 = bench_now();
                 run_engine(s, e, frames_per_run[s]);
@@ -372,7 +374,7 @@ static void set_engines(const struct options *o)
     engine_on[SBS_IRIS_1] = 1;
     engine_on[SBS_IRIS_N] = o->threads > 1 && bench_can_thread();
     engine_on[SBS_MESA] = sbs_mesa_available() &&
-        sbs_mesa_init(o->threads, scenes[0].width, scenes[0].height) == 0;
+        sbs_mesa_init(o->threads) == 0;
     for (int s = 0; s < SBS_N_SCENES; s++) {
         results[s][SBS_IRIS_1].threads = 1;
         results[s][SBS_IRIS_N].threads = o->threads;
