@@ -420,6 +420,7 @@ bench-mesa:
 
 bench-mesa-run: $(BENCH_DIR)/sidebyside
 	$(if $(OSMESA_LIBS),,$(error no OSMesa found by pkg-config after installing libosmesa6-dev))
+	@mkdir -p out
 	$(BENCH_DIR)/sidebyside -o $(BENCH_RESULTS) --images out/sidebyside
 
 bench-sweep: $(BENCH_DIR)/sweep

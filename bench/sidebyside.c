@@ -61,9 +61,11 @@ static const char usage[] =
 static void parse_args(int argc, char **argv, struct options *o)
 {
     const char *env = getenv("IRISGL_THREADS");
-    o->runs = 7;
+    /* many short runs: on a shared machine a median of many samples
+     * taken close together is what stays put */
+    o->runs = 11;
     o->quick = 0;
-    o->min_run_s = 0.25;
+    o->min_run_s = 0.15;
     o->outdir = "bench/results";
     o->scene = "scenes/bridge.scene";
     o->images = NULL;
@@ -215,8 +217,6 @@ static void save_images(const struct options *o, int s,
                         const unsigned int *mesa)
 {
     char path[4096];
-    if (mkdir(o->images, 0777) != 0 && errno != EEXIST)
-        bench_fail("cannot create %s: %s", o->images, strerror(errno));
     snprintf(path, sizeof path, "%s/%s-libirisgl.png", o->images,
              scenes[s].key);
     winset(scenes[s].iris_gid);
@@ -390,6 +390,9 @@ int main(int argc, char **argv)
     double w0, c0;
 
     parse_args(argc, argv, &o);
+    /* before the runs: a missing directory must not waste them */
+    if (o.images && mkdir(o.images, 0777) != 0 && errno != EEXIST)
+        bench_fail("cannot create %s: %s", o.images, strerror(errno));
     build_scenes(&o);
     set_engines(&o);
     for (int s = 0; s < SBS_N_SCENES; s++) {
