@@ -64,12 +64,15 @@ STD       := -std=c11
 # includes (read back at the end of this file), so a changed header
 # rebuilds exactly what includes it.
 DEPFLAGS  := -MMD -MP
-ALL_CPPFLAGS := -Iinclude -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) $(CPPFLAGS)
+# lib/base (the shared helper kit, see its block below) is on every
+# include path: the library, tools, tests and benches include "base.h".
+ALL_CPPFLAGS := -Iinclude -Ilib/base -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) \
+                $(CPPFLAGS)
 ALL_CFLAGS   := $(STD) $(WARN) $(SANFLAGS) $(CFLAGS)
 ALL_LDFLAGS  := $(SANFLAGS) $(LDFLAGS)
 LIB_LIBS     := $(PNG_LIBS) $(EXR_LIBS) -lm
 
-LIB_SRC := $(wildcard lib/*.c)
+LIB_SRC := $(wildcard lib/*.c lib/base/*.c lib/model/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
 LIB_PIC := $(LIB_SRC:lib/%.c=$(BUILD)/pic/%.o)
 LIB_A   := $(BUILD)/libirisgl.a
@@ -101,12 +104,14 @@ tools: $(CMD_BIN)
 
 # --- the library ----------------------------------------------------------
 
-$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def) include/irisgl.h
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
+        include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -c $< -o $@
 
-$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def) include/irisgl.h
+$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
+        include/irisgl.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -fPIC -c $< -o $@
@@ -122,6 +127,28 @@ $(BUILD)/libirisgl.so: $(LIB_SO)
 	ln -sf libirisgl.so.$(VERSION) $(BUILD)/$(SONAME)
 	ln -sf $(SONAME) $@
 
+# the libraries a static link against $(LIB_A) needs (as the build found
+# them: libpng, OpenEXR's core, SDL2 when present, libm), for the README
+.PHONY: print-libs
+print-libs:
+	@echo $(LIB_LIBS)
+
+# --- the base kit (lib/base/) ----------------------------------------------
+# igl_grow, igl_strdup, igl_format_at (base.h) and vec.h: one source for
+# the library and every tool, test and bench.  Its objects are part of
+# libirisgl.a and libirisgl.so (hidden there, like every igl_ name), and
+# also make up $(BUILD)/libiglbase.a for a program that links the shared
+# library or no library at all.
+BASE_SRC := $(wildcard lib/base/*.c)
+BASE_A   := $(BUILD)/libiglbase.a
+
+$(BASE_A): $(BASE_SRC:lib/%.c=$(BUILD)/lib/%.o)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+lib: $(BASE_A)
+# --- end of the base kit ------------------------------------------------------
+
 # --- tools ----------------------------------------------------------------
 
 $(BUILD)/cmd/%.o: cmd/%.c $(wildcard cmd/*.h) include/irisgl.h
@@ -134,6 +161,9 @@ $(TOOLBIN)/%: $(BUILD)/cmd/%.o $(CMD_COMMON_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(TOOL_LIBS) \
 	    $(LIB_LIBS)
+
+# the tools say which version they are
+$(BUILD)/cmd/%.o: ALL_CPPFLAGS += -DTOOL_VERSION='"$(VERSION)"'
 
 # --- ships: ship coordinates -> addnorm -> object data -> objmaker -> C --
 #
@@ -203,9 +233,6 @@ $(BUILD)/test/test_ships_gnu89: $(BUILD)/test/test_ships.o \
         $(SHIP_DIR)/registry.o $(SHIP_GNU89_O) $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
-# the tools say which version they are
-$(BUILD)/cmd/%.o: ALL_CPPFLAGS += -DTOOL_VERSION='"$(VERSION)"'
-
 # --- tests ----------------------------------------------------------------
 
 $(BUILD)/test/%.o: test/%.c $(wildcard test/*.h) include/irisgl.h
@@ -215,6 +242,15 @@ $(BUILD)/test/%.o: test/%.c $(wildcard test/*.h) include/irisgl.h
 
 $(BUILD)/test/test_%: $(BUILD)/test/test_%.o $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $< $(TEST_COMMON_OBJ) $(LIB_A) $(LIB_LIBS)
+
+# The public targets install missing packages first, then run a fresh make so
+# that pkg-config is asked again once the packages are there.
+test check: deps
+	@$(MAKE) --no-print-directory test-run
+
+test-run: all $(TEST_BIN) $(TEST_EXTRA)
+	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
+	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
 # --- compatibility proof: thesis Figure 4.4 (run by test/test_compat.c) ---
 # test/compat/fig44.c is the figure as printed plus the xyznormal() that
@@ -287,15 +323,6 @@ lib: include/fgl.h include/fdevice.h
 fortran-coverage:
 	$(PYTHON) $(FORTRAN_GEN) include/irisgl.h --coverage docs/api-coverage.md
 # --- end of the FORTRAN binding ---------------------------------------------
-
-# The public targets install missing packages first, then run a fresh make so
-# that pkg-config is asked again once the packages are there.
-test check: deps
-	@$(MAKE) --no-print-directory test-run
-
-test-run: all $(TEST_BIN) $(TEST_EXTRA)
-	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
-	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
 # --- irisrender: its scene tests and the demo (docs/irisrender.md) --------
 
@@ -480,6 +507,8 @@ $(BENCH_DIR)/cliffs: $(BENCH_DIR)/cliffs.o $(BENCH_COMMON_OBJ) $(LIB_A)
 
 bench-cliffs: $(BENCH_DIR)/cliffs
 	$(BENCH_DIR)/cliffs
+# --- end of the scaling bench ------------------------------------------------
+
 # --- live display (optional): SDL2 ------------------------------------------
 # IRISGL_DISPLAY=window shows windows on the desktop through SDL2 when
 # pkg-config finds it (Debian libsdl2-dev); without it lib/display_sdl.c
@@ -503,9 +532,30 @@ endif
 # --- end of the live display ------------------------------------------------
 
 # --- Debian packages --------------------------------------------------------
+# Every block adds what it needs with += (anywhere in this file: the list is
+# read when deps runs); `make deps` installs whatever is missing.
 
-DEB_PACKAGES := build-essential pkg-config libpng-dev libopenexr-dev \
+DEB_PACKAGES += build-essential pkg-config libpng-dev libopenexr-dev \
                 gfortran python3 openexr mandoc
+# clang: CI's `make test SANITIZE=clang` and `make fuzz`
+DEB_PACKAGES += clang
+# the live window (SDL2) and its test under Xvfb, driven by xdotool, read
+# back with xwd
+DEB_PACKAGES += libsdl2-dev xvfb xdotool x11-apps
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' \
+	        || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	    echo "installing Debian packages:$$missing"; \
+	    if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
+	    $$sudo apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq \
+	        --no-install-recommends $$missing; \
+	fi
+# --- end of the Debian packages ---------------------------------------------
+
 # --- material tools and digitized models (docs/irismat.md, docs/mesh2obj.md)
 #
 # irismat (cmd/irismat.c with its parts in cmd/irismat/) draws through the
@@ -560,30 +610,6 @@ $(DIGITIZED): $(SHIP_DIR)/%.obj: ships/digitized/%.ply \
 	    --materials $(SHIP_MATERIALS) -o $@ $<
 endif
 # --- end of material tools and digitized models ------------------------------
-
-# clang: CI's `make test SANITIZE=clang` and `make fuzz`
-DEB_PACKAGES += clang
-# the live window (SDL2) and its test under Xvfb, driven by xdotool, read
-# back with xwd
-DEB_PACKAGES += libsdl2-dev xvfb xdotool x11-apps
-deps:
-	@missing=""; for p in $(DEB_PACKAGES); do \
-	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' \
-	        || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	    echo "installing Debian packages:$$missing"; \
-	    if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
-	    $$sudo apt-get update -qq && \
-	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq \
-	        --no-install-recommends $$missing; \
-	fi
-
-# the libraries a static link against $(LIB_A) needs (as the build found
-# them: libpng, OpenEXR's core, SDL2 when present, libm), for the README
-.PHONY: print-libs
-print-libs:
-	@echo $(LIB_LIBS)
 
 # --- manual pages ---------------------------------------------------------
 #

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * context.c - the process's one context: creation, the warning funnel,
- * and the small allocation helpers every stage shares.
+ * context.c - the process's one context: creation, the warning funnel
+ * and the parser of whole-number environment variables.
  */
 #include "context.h"
 
@@ -60,12 +60,14 @@ static int seen_before(struct igl_context *c, const char *call,
         if (fmt ? w->what == fmt : (w->text && strcmp(w->text, text) == 0))
             return 1;
     }
-    if (igl_grow((void **)&c->warnings_seen, &c->warnings_cap,
-                    (size_t)c->nwarnings_seen + 1, sizeof *c->warnings_seen) == 0) {
+    w = igl_grow(c->warnings_seen, &c->warnings_cap,
+                 (size_t)c->nwarnings_seen + 1, sizeof *c->warnings_seen);
+    if (w) {
+        c->warnings_seen = w;
         w = &c->warnings_seen[c->nwarnings_seen];
         w->call = call;
         w->what = fmt;
-        w->text = text ? strdup(text) : NULL;
+        w->text = text ? igl_strdup(text) : NULL;
         if (fmt || w->text)
             c->nwarnings_seen++;
     }
@@ -114,29 +116,6 @@ void igl_warn_text(struct igl_context *c, const char *call, const char *text)
     emit(c, msg);
 }
 
-int igl_grow(void **array, size_t *cap, size_t need, size_t elem)
-{
-    size_t ncap;
-    void *p;
-
-    if (need <= *cap)
-        return 0;
-    ncap = *cap ? *cap : 16;
-    while (ncap < need) {
-        if (ncap > SIZE_MAX / 2)
-            return -1;
-        ncap *= 2;
-    }
-    if (elem && ncap > SIZE_MAX / elem)
-        return -1;
-    p = realloc(*array, ncap * elem);
-    if (!p)
-        return -1;
-    *array = p;
-    *cap = ncap;
-    return 0;
-}
-
 int igl_env_long(struct igl_context *c, const char *name, long min, long max,
                  long *out)
 {
@@ -155,19 +134,6 @@ int igl_env_long(struct igl_context *c, const char *name, long min, long max,
     }
     *out = n;
     return 1;
-}
-
-void *igl_scratch(struct igl_context *c, int slot, size_t size)
-{
-    if (size > c->scratch_size[slot]) {
-        size_t want = size < 4096 ? 4096 : size + size / 2;
-        void *p = realloc(c->scratch[slot], want);
-        if (!p)
-            return NULL;
-        c->scratch[slot] = p;
-        c->scratch_size[slot] = want;
-    }
-    return c->scratch[slot];
 }
 
 /* ---- extensions ------------------------------------------------------ */

@@ -46,12 +46,18 @@ struct reader {
     int ntok;
 };
 
+/* Reports "irisgl: file:line: " and fmt (one %s, arg) and ends the
+ * program: before any drawing, nothing is written, nothing half done. */
 static void fail(const struct reader *r, const char *fmt, const char *arg)
 {
-    fprintf(stderr, "irisgl: %s:%ld: ", r->file, r->line);
-    fprintf(stderr, fmt, arg);
-    fputc('\n', stderr);
-    /* Before any drawing: nothing is written, nothing half done. */
+    /* room for the whole message, whatever the file name's length */
+    size_t len = strlen(r->file) + strlen(fmt) + strlen(arg) + 32;
+    char *msg = malloc(len);
+
+    if (msg)
+        igl_format_at(msg, len, r->file, r->line, fmt, arg);
+    fprintf(stderr, "irisgl: %s\n",
+            msg ? msg : "IRISGL_EVENTS: out of memory");
     exit(2);
 }
 
@@ -185,8 +191,10 @@ static int split(char *line, char ***tok, size_t *cap)
         *hash = 0;
     for (char *t = strtok_r(line, " \t\r\n", &save); t;
          t = strtok_r(NULL, " \t\r\n", &save)) {
-        if (igl_grow((void **)tok, cap, (size_t)n + 1, sizeof **tok) < 0)
+        char **grown = igl_grow(*tok, cap, (size_t)n + 1, sizeof **tok);
+        if (!grown)
             return -1;
+        *tok = grown;
         (*tok)[n++] = t;
     }
     return n;
@@ -244,9 +252,11 @@ static void read_script(struct igl_context *c, FILE *fp, const char *file)
         ev.time = time;
         parse_event(&r, &ev);
         r.tok = all;
-        if (igl_grow((void **)&s->events, &s->events_cap,
-                     (size_t)s->nevents + 1, sizeof *s->events) < 0)
+        void *grown = igl_grow(s->events, &s->events_cap,
+                               (size_t)s->nevents + 1, sizeof *s->events);
+        if (!grown)
             fail(&r, "out of memory%s", "");
+        s->events = grown;
         s->events[s->nevents++] = ev;
     }
     if (ferror(fp))
@@ -266,7 +276,7 @@ void igl_events_init(struct igl_context *c)
                 strerror(errno));
         exit(2);
     }
-    c->script.name = strdup(path);
+    c->script.name = igl_strdup(path);
     read_script(c, fp, path);
     fclose(fp);
 }
