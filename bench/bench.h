@@ -41,6 +41,15 @@ double bench_cpu_now(void);
  * is even); min and max are v[0] and v[n-1] afterwards. */
 double bench_median(double *v, int n);
 
+/* The benches' geometry: a xorshift32 number in [0, 1) from *state (a
+ * fixed seed gives every run and machine the same polygons), the
+ * circumradius of a regular polygon (equilateral triangle or square) of
+ * the given area, and a unit normal tilted up to ~30 degrees from +z, so
+ * light varies across a polygon. */
+double bench_random(uint32_t *state);
+double bench_circumradius(int verts, double area);
+void bench_tilted_normal(uint32_t *state, float out[3]);
+
 /* FNV-1a, one 32-bit pixel per step, over the visible frame. */
 uint64_t bench_frame_checksum(void);
 

@@ -4,8 +4,10 @@
  * banner and result files for the bench programs (see bench.h).
  */
 #include "bench.h"
+#include "vec.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +38,32 @@ double bench_median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double bench_random(uint32_t *state)
+{
+    *state ^= *state << 13;
+    *state ^= *state >> 17;
+    *state ^= *state << 5;
+    return (double)*state / 4294967296.0;
+}
+
+double bench_circumradius(int verts, double area)
+{
+    if (verts == 3)
+        return sqrt(4.0 * area / sqrt(3.0)) / sqrt(3.0);
+    return sqrt(area) / sqrt(2.0);
+}
+
+void bench_tilted_normal(uint32_t *state, float out[3])
+{
+    double n[3];
+    n[0] = bench_random(state) * 1.2 - 0.6;
+    n[1] = bench_random(state) * 1.2 - 0.6;
+    n[2] = 1.0;
+    igl_normalize3(n);
+    for (int k = 0; k < 3; k++)
+        out[k] = (float)n[k];
 }
 
 static const unsigned int *visible_frame(long *npixels)

@@ -60,30 +60,7 @@ static uint32_t rng_state = 0x2a387698u;
 
 static double rnd(void)
 {
-    /* xorshift32: fixed seed, so every run and every machine draws the
-     * same polygons and gets the same checksum */
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 17;
-    rng_state ^= rng_state << 5;
-    return (double)rng_state / 4294967296.0;
-}
-
-static void unit_tilted(float out[3])
-{
-    double x = rnd() * 1.2 - 0.6, y = rnd() * 1.2 - 0.6;
-    double len = sqrt(x * x + y * y + 1.0);
-    out[0] = (float)(x / len);
-    out[1] = (float)(y / len);
-    out[2] = (float)(1.0 / len);
-}
-
-/* Circumradius of a regular polygon (equilateral triangle or square) of
- * the given area. */
-static double circumradius(int verts, double area)
-{
-    if (verts == 3)
-        return sqrt(4.0 * area / sqrt(3.0)) / sqrt(3.0);
-    return sqrt(area) / sqrt(2.0);
+    return bench_random(&rng_state);
 }
 
 static void make_poly(struct poly *p, int verts, double r, double cx,
@@ -97,7 +74,7 @@ static void make_poly(struct poly *p, int verts, double r, double cx,
         p->v[slot][0] = (float)(cx + r * cos(a));
         p->v[slot][1] = (float)(cy + r * sin(a));
         p->v[slot][2] = (float)(z + dz * cos(a));
-        unit_tilted(p->n[slot]);
+        bench_tilted_normal(&rng_state, p->n[slot]);
         for (int j = 0; j < 3; j++)
             p->c[slot][j] = (float)(0.2 + 0.8 * rnd());
     }
@@ -105,7 +82,7 @@ static void make_poly(struct poly *p, int verts, double r, double cx,
 
 static void build_set(struct polyset *s, int verts, double area)
 {
-    double r = circumradius(verts, area);
+    double r = bench_circumradius(verts, area);
     int cell = (int)ceil(2.0 * r + 2.0);
     int cols = WIN_W / cell, rows = WIN_H / cell;
     double x0 = (WIN_W - cols * cell) * 0.5, y0 = (WIN_H - rows * cell) * 0.5;

@@ -32,11 +32,7 @@ static uint32_t rng_state;
 
 static double rnd(void)
 {
-    /* xorshift32 */
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 17;
-    rng_state ^= rng_state << 5;
-    return (double)rng_state / 4294967296.0;
+    return bench_random(&rng_state);
 }
 
 static void mesh_alloc(struct sbs_mesh *m, int verts, long n)
@@ -49,17 +45,6 @@ static void mesh_alloc(struct sbs_mesh *m, int verts, long n)
     if (!m->pos || !m->nrm)
         bench_fail("out of memory for %ld polygons", n);
     rng_state = 0x2a387698u;
-}
-
-/* A unit normal tilted up to ~30 degrees from the viewer's axis, so the
- * light really varies across a polygon. */
-static void tilted_normal(float *out)
-{
-    double x = rnd() * 1.2 - 0.6, y = rnd() * 1.2 - 0.6;
-    double len = sqrt(x * x + y * y + 1.0);
-    out[0] = (float)(x / len);
-    out[1] = (float)(y / len);
-    out[2] = (float)(1.0 / len);
 }
 
 /* Polygon i: regular, counter-clockwise (front-facing), circumradius r
@@ -75,22 +60,15 @@ static void regular_polygon(struct sbs_mesh *m, long i, double r, double cx,
         v[0] = (float)(cx + r * cos(a));
         v[1] = (float)(cy + r * sin(a));
         v[2] = (float)(z + dz * cos(a));
-        tilted_normal(m->nrm + (v - m->pos));
+        bench_tilted_normal(&rng_state, m->nrm + (v - m->pos));
     }
-}
-
-static double circumradius(int verts, double area)
-{
-    if (verts == 3)
-        return sqrt(4.0 * area / sqrt(3.0)) / sqrt(3.0);
-    return sqrt(area) / sqrt(2.0);
 }
 
 /* Scattered polygons, centres anywhere a whole polygon fits. */
 static void scatter(struct sbs_mesh *m, int verts, int w, int h, long n,
                     double area)
 {
-    double r = circumradius(verts, area);
+    double r = bench_circumradius(verts, area);
     mesh_alloc(m, verts, n);
     for (long i = 0; i < n; i++) {
         double cx = r + rnd() * (w - 2 * r), cy = r + rnd() * (h - 2 * r);
@@ -108,7 +86,7 @@ void sbs_mesh_big_quads(struct sbs_mesh *m, int w, int h, long n,
                         double area)
 {
     /* a large quad near the middle would not fit rotated: allow overhang */
-    double r = circumradius(4, area);
+    double r = bench_circumradius(4, area);
     mesh_alloc(m, 4, n);
     for (long i = 0; i < n; i++)
         regular_polygon(m, i, r, rnd() * w, rnd() * h);
@@ -118,7 +96,7 @@ void sbs_mesh_big_quads(struct sbs_mesh *m, int w, int h, long n,
  * front-facing): they never share a pixel. */
 void sbs_mesh_quad_grid(struct sbs_mesh *m, int w, int h, double area)
 {
-    double r = circumradius(4, area);
+    double r = bench_circumradius(4, area);
     int cell = (int)ceil(2.0 * r + 2.0);
     int cols = w / cell, rows = h / cell;
     long i = 0;
