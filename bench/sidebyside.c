@@ -26,6 +26,7 @@
 #include "bench.h"
 #include "sbs.h"
 #include "sbs_chart.h"
+#include "scene.h"
 
 #define MAX_RUNS 64
 /* below this the two pictures are not the same scene: the bench fails */
@@ -242,6 +243,17 @@ static void save_images(const struct options *o, int s,
         bench_fail("cannot write %s", path);
 }
 
+/* The clear colour, packed as the framebuffer holds it. */
+static unsigned int background(const struct sbs_scene *sc)
+{
+    unsigned int c = 0;
+    if (sc->kind != SBS_SHIPS)
+        return 0;
+    for (int k = 0; k < 3; k++)
+        c |= (unsigned int)lround(sc->ships->sky[k] * 255.0) << (8 * k);
+    return c;
+}
+
 /* The final frames of both engines: bit-identical across thread counts,
  * close to llvmpipe's (PSNR), and not empty. */
 static void compare_pictures(const struct options *o)
@@ -261,6 +273,8 @@ static void compare_pictures(const struct options *o)
             results[s][SBS_IRIS_N].same_as_one = bench_frame_checksum() == one;
         }
         memcpy(iris, sbs_iris_pixels(sc), (size_t)n * sizeof *iris);
+        if (bench_covered_pixels(background(sc)) < n / 10)
+            bench_fail("%s: less than a tenth of the frame drawn", sc->key);
         if (engine_on[SBS_MESA]) {
             run_engine(s, SBS_MESA, 1);
             mesa = sbs_mesa_pixels(sc);
