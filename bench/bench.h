@@ -37,6 +37,9 @@ double bench_now(void);
  * time of every run is recorded beside it. */
 double bench_cpu_now(void);
 
+/* Seconds of CPU time the whole process (all its threads) has used. */
+double bench_process_cpu_now(void);
+
 /* Sorts v[0..n-1] and returns its median (mean of the middle two when n
  * is even); min and max are v[0] and v[n-1] afterwards. */
 double bench_median(double *v, int n);

@@ -18,7 +18,7 @@ struct sbs_result {
     int same_as_one;            /* SBS_IRIS_N: pixels as on one thread */
     double ms_med, ms_min, ms_max;      /* wall ms per frame */
     double polys_s;             /* at the median */
-    double cpu_ms_med;          /* SBS_IRIS_1: thread CPU ms per frame */
+    double cpu_ms_med;          /* CPU ms per frame, all its threads */
     double psnr, off;           /* SBS_MESA: against libirisgl's frame */
 };
 

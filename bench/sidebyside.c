@@ -41,9 +41,10 @@ struct options {
 static struct sbs_scene scenes[SBS_N_SCENES];
 static struct sbs_result results[SBS_N_SCENES][SBS_N_ENGINES];
 static double secs[SBS_N_SCENES][SBS_N_ENGINES][MAX_RUNS];
-/* libirisgl on one thread: its thread CPU time too, the measure polyrate
- * and scenerate use (all its drawing is on this thread) */
-static double cpu1[SBS_N_SCENES][MAX_RUNS];
+/* CPU seconds per frame of the whole process (only one engine draws at
+ * a time): the work a frame costs whatever the machine's load; for
+ * libirisgl on one thread the measure polyrate and scenerate use */
+static double cpu[SBS_N_SCENES][SBS_N_ENGINES][MAX_RUNS];
 static double cpu1_total, wall1_total;
 static int frames_per_run[SBS_N_SCENES];
 static int engine_on[SBS_N_ENGINES];
@@ -181,13 +182,14 @@ static void timed_runs(const struct options *o, FILE *runs)
                     continue;
                 if (e == SBS_MESA)
                     sbs_mesa_bind(&scenes[s]);
-                c0 = bench_cpu_now();
+                c0 = bench_process_cpu_now();
                 t0 = bench_now();
                 run_engine(s, e, frames_per_run[s]);
                 secs[s][e][i] = (bench_now() - t0) / frames_per_run[s];
+                cpu[s][e][i] = (bench_process_cpu_now() - c0) /
+                               frames_per_run[s];
                 if (e == SBS_IRIS_1) {
-                    cpu1[s][i] = (bench_cpu_now() - c0) / frames_per_run[s];
-                    cpu1_total += cpu1[s][i] * frames_per_run[s];
+                    cpu1_total += cpu[s][e][i] * frames_per_run[s];
                     wall1_total += secs[s][e][i] * frames_per_run[s];
                 }
                 fprintf(runs, "%s,%s,%d,%d,%d,%.6f\n", scenes[s].key,
@@ -208,8 +210,7 @@ static void summarise(const struct options *o)
             r->ms_max = 1e3 * secs[s][e][o->runs - 1];
             r->polys_s = scenes[s].polys / (r->ms_med * 1e-3);
             r->measured = 1;
-            if (e == SBS_IRIS_1)
-                r->cpu_ms_med = 1e3 * bench_median(cpu1[s], o->runs);
+            r->cpu_ms_med = 1e3 * bench_median(cpu[s][e], o->runs);
         }
 }
 
@@ -296,18 +297,21 @@ static void compare_pictures(const struct options *o)
 
 static void print_table(FILE *csv)
 {
-    printf("%-12s %-10s %3s %10s %22s %11s %8s %7s %7s %s\n", "scene",
-           "engine", "thr", "ms/frame", "[min - max]", "polys/s", "x5,500",
-           "vs llvm", "(best)", "picture");
+    printf("%-10s %-9s %3s %9s %20s %8s %10s %7s %7s %6s %6s %s\n",
+           "scene", "engine", "thr", "ms/frame", "[min - max]", "cpu ms",
+           "polys/s", "x5,500", "vs llvm", "(best)", "(work)", "picture");
     fputs("scene,engine,threads,polys_per_frame,ms_median,ms_min,ms_max,"
-          "polys_per_s,ratio_to_5500,ratio_to_llvmpipe,best_ratio,psnr_db,"
-          "cpu_ms_median,cpu\n", csv);
+          "polys_per_s,ratio_to_5500,ratio_to_llvmpipe,best_ratio,"
+          "work_ratio,psnr_db,cpu_ms_median,cpu\n", csv);
     for (int s = 0; s < SBS_N_SCENES; s++)
         for (int e = 0; e < SBS_N_ENGINES; e++) {
             const struct sbs_result *r = &results[s][e];
-            char range[48], vs[16] = "", best[16] = "", pic[48] = "";
+            char range[48], vs[16] = "", best[16] = "", work[16] = "";
+            char pic[48] = "";
             double ratio = sbs_ratio_to_mesa(s, e);
             double b = best_ratio_to_mesa(s, e);
+            double w = ratio > 0 ? results[s][SBS_MESA].cpu_ms_med /
+                                   r->cpu_ms_med : 0;
             if (!r->measured)
                 continue;
             snprintf(range, sizeof range, "[%.3f - %.3f]", r->ms_min,
@@ -315,6 +319,7 @@ static void print_table(FILE *csv)
             if (ratio > 0) {
                 snprintf(vs, sizeof vs, "%.2fx", ratio);
                 snprintf(best, sizeof best, "%.2fx", b);
+                snprintf(work, sizeof work, "%.2fx", w);
             }
             if (e == SBS_MESA)
                 snprintf(pic, sizeof pic, "PSNR %.1f dB, %.2f%% px off",
@@ -322,15 +327,15 @@ static void print_table(FILE *csv)
             else if (e == SBS_IRIS_N)
                 snprintf(pic, sizeof pic, "%s 1 thread",
                          r->same_as_one ? "identical to" : "DIFFERS from");
-            printf("%-12s %-10s %3d %10.3f %22s %11.0f %7.3gx %7s %7s %s\n",
-                   scenes[s].key, sbs_engine_name(e), r->threads, r->ms_med,
-                   range, r->polys_s, r->polys_s / THESIS_POLYS_PER_S, vs,
-                   best, pic);
+            printf("%-10s %-9s %3d %9.3f %20s %8.3f %10.0f %6.3gx %7s %6s "
+                   "%6s %s\n", scenes[s].key, sbs_engine_name(e), r->threads,
+                   r->ms_med, range, r->cpu_ms_med, r->polys_s,
+                   r->polys_s / THESIS_POLYS_PER_S, vs, best, work, pic);
             fprintf(csv, "%s,%s,%d,%ld,%.4f,%.4f,%.4f,%.0f,%.1f,%.3f,%.3f,"
-                         "%.2f,%.4f,\"%s\"\n", scenes[s].key,
+                         "%.3f,%.2f,%.4f,\"%s\"\n", scenes[s].key,
                     sbs_engine_name(e), r->threads, scenes[s].polys,
                     r->ms_med, r->ms_min, r->ms_max, r->polys_s,
-                    r->polys_s / THESIS_POLYS_PER_S, ratio, b,
+                    r->polys_s / THESIS_POLYS_PER_S, ratio, b, w,
                     e == SBS_MESA ? r->psnr : 0.0, r->cpu_ms_med,
                     bench_cpu_model());
         }
@@ -372,7 +377,7 @@ static void print_targets(int n)
     }
     target_row("lit Gouraud z 100-px quads, 1 thread (wall)", 2e6,
                q1->polys_s, "/s", NULL);
-    target_row("lit Gouraud z 100-px quads, 1 thread (thread CPU)", 2e6,
+    target_row("lit Gouraud z 100-px quads, 1 thread (CPU time)", 2e6,
                scenes[3].polys / (q1->cpu_ms_med * 1e-3), "/s", NULL);
     snprintf(label, sizeof label, "lit Gouraud z 100-px quads, %d threads", n);
     target_row(label, 3.6e6, results[3][SBS_IRIS_N].polys_s, "/s", no_n);
