@@ -20,6 +20,7 @@ struct scene;
 struct sbs_mesh {
     int verts;              /* 3 or 4 */
     long npolys;
+    int passes;             /* drawn this many times a frame (0: once) */
     float *pos;             /* npolys * verts * 3 */
     float *nrm;             /* npolys * verts * 3 */
 };

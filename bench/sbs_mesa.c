@@ -315,8 +315,9 @@ static void mesa_mesh_frame(const struct sbs_scene *sc)
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, (const void *)0);
     glNormalPointer(GL_FLOAT, 0, (const void *)bytes);
-    glDrawArrays(m->verts == 3 ? GL_TRIANGLES : GL_QUADS, 0,
-                 (GLsizei)(m->npolys * m->verts));
+    for (int p = 0; p < (m->passes > 1 ? m->passes : 1); p++)
+        glDrawArrays(m->verts == 3 ? GL_TRIANGLES : GL_QUADS, 0,
+                     (GLsizei)(m->npolys * m->verts));
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glFinish();
 }

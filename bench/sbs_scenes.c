@@ -178,7 +178,7 @@ void sbs_iris_setup(struct sbs_scene *sc)
     singlebuffer();
     gconfig();
     define_lighting();
-    sc->polys = sc->mesh.npolys;
+    sc->polys = sc->mesh.npolys * (sc->mesh.passes > 1 ? sc->mesh.passes : 1);
 }
 
 /* The state of a synthetic frame, set every frame: the ship scene's
@@ -203,15 +203,17 @@ static void mesh_state(const struct sbs_scene *sc)
 __attribute__((noinline))
 static void iris_mesh_frame(const struct sbs_mesh *m)
 {
-    const float *v = m->pos, *n = m->nrm;
     czclear(0, getgdesc(GD_ZMAX));
-    for (long i = 0; i < m->npolys; i++) {
-        bgnpolygon();
-        for (int k = 0; k < m->verts; k++, v += 3, n += 3) {
-            n3f(n);
-            v3f(v);
+    for (int p = 0; p < (m->passes > 1 ? m->passes : 1); p++) {
+        const float *v = m->pos, *n = m->nrm;
+        for (long i = 0; i < m->npolys; i++) {
+            bgnpolygon();
+            for (int k = 0; k < m->verts; k++, v += 3, n += 3) {
+                n3f(n);
+                v3f(v);
+            }
+            endpolygon();
         }
-        endpolygon();
     }
     finish();
 }

@@ -104,7 +104,7 @@ static void build_scenes(const struct options *o)
         "four ships + near-clipped ocean (z + backface)",
         "100,000 lit 20-pixel triangles",
         "200 large overlapping lit quads (fill)",
-        "lit Gouraud z 100-pixel quads" };
+        "lit Gouraud z 100-pixel quads, 8 passes a frame" };
     const int w = 1280, h = 1024;
     sbs_load_ships(&scenes[0], o->scene);
     for (int s = 1; s < SBS_N_SCENES; s++) {
@@ -116,6 +116,10 @@ static void build_scenes(const struct options *o)
     /* each a fifth of the window: 40 layers of fill a frame */
     sbs_mesh_big_quads(&scenes[2].mesh, w, h, 200, w * h / 5.0);
     sbs_mesh_quad_grid(&scenes[3].mesh, w, h, 100.0);
+    /* polyrate's measure leaves the clear out: 8 passes over the grid a
+     * frame make it a small part (the later passes still read and write
+     * every z, LEQUAL) */
+    scenes[3].mesh.passes = 8;
     for (int s = 0; s < SBS_N_SCENES; s++) {
         scenes[s].key = keys[s];
         scenes[s].title = titles[s];
