@@ -57,10 +57,10 @@ static void scene_group(const struct ck_panel *p, float x, float gw,
         ck_colour(text);
         font_text_centred(bx + 0.5f * bw, p->y0 + 6, 11, label);
         if (e != SBS_MESA && mesa->measured) {
-            snprintf(label, sizeof label, "%.2fX",
-                     mesa->ms_med / r->ms_med);
-            ck_boxed_label(bx + 0.5f * bw - 0.5f * font_width(11, label),
-                           ck_y(p, r->polys_s) + 8, text, label);
+            snprintf(label, sizeof label, "%.2fX (CPU %.2fX)",
+                     mesa->ms_med / r->ms_med,
+                     mesa->cpu_ms_med / r->cpu_ms_med);
+            ck_boxed_label(bx + 2, ck_y(p, r->polys_s) + 8, text, label);
         }
     }
     ck_colour(text);
@@ -71,21 +71,22 @@ int sbs_chart_sidebyside(const struct sbs_scene *scenes,
                          const struct sbs_result res[][SBS_N_ENGINES],
                          const char *path)
 {
-    static const char *const labels[] = { "1K", "10K", "100K", "1M", "10M",
-                                          "100M" };
+    static const char *const labels[] = { "100", "1K", "10K", "100K", "1M",
+                                          "10M", "100M" };
     static const char *legend[SBS_N_ENGINES] = {
         "LIBIRISGL, ONE THREAD", "LIBIRISGL, N THREADS",
         "LLVMPIPE (OSMESA), N THREADS" };
     static const char iris[] = "IRIS-4D/70G: 5,500 POLYS/S";
-    struct ck_panel p = { 110, 150, SBS_CHART_W_PX - 60, SBS_CHART_H_PX - 150, 3.0, 8.0 };
+    struct ck_panel p = { 110, 150, SBS_CHART_W_PX - 60,
+                          SBS_CHART_H_PX - 150, 2.0, 8.0 };
     long gid, saved = winget();
     float gw = (p.x1 - p.x0) / SBS_N_SCENES, lx = 40;
     char sub[300];
     gid = ck_open(SBS_CHART_W_PX, SBS_CHART_H_PX, "sidebyside chart");
     if (gid < 0)
         return -1;
-    ck_log_axes(&p, labels, "POLYGONS/S, MEDIAN FRAME (LINE: MIN-MAX); "
-                "OVER A BAR: TIMES FASTER THAN LLVMPIPE");
+    ck_log_axes(&p, labels, "POLYGONS/S (LINE: MIN-MAX); OVER A BAR: "
+                "TIMES FASTER THAN LLVMPIPE (CPU: ITS WORK)");
     for (int s = 0; s < SBS_N_SCENES; s++)
         scene_group(&p, p.x0 + s * gw, gw, &scenes[s], res[s]);
     ck_reference_line(&p, THESIS_POLYS_PER_S,
@@ -105,7 +106,7 @@ int sbs_chart_sidebyside(const struct sbs_scene *scenes,
     return ck_save(gid, saved, path);
 }
 
-/* ---- the sweep ----------------------------------------------------------- */
+/* ---- the sweep ------------------------------------------------------- */
 
 #define SW_W 1800
 #define SW_H 700

@@ -75,7 +75,8 @@ int sbs_mesa_init(int threads)
         return -1;
     if (!OSMesaMakeCurrent(ctx, first_buffer, GL_UNSIGNED_BYTE, 4, 4))
         return -1;
-    snprintf(renderer, sizeof renderer, "%s", (const char *)glGetString(GL_RENDERER));
+    snprintf(renderer, sizeof renderer, "%s",
+             (const char *)glGetString(GL_RENDERER));
     return 0;
 }
 
@@ -144,7 +145,8 @@ static const irisgl_material *ship_material(const struct scene *s,
     if (s->backlit) {
         char name[256];
         long lit;
-        snprintf(name, sizeof name, "%s_lit", s->matlib->materials[k - 1].name);
+        snprintf(name, sizeof name, "%s_lit",
+                 s->matlib->materials[k - 1].name);
         lit = irisgl_matlib_find(s->matlib, name);
         if (lit)
             k = lit;
@@ -231,7 +233,8 @@ static void ships_frame(struct sbs_scene *sc, double t)
     double eye[3], dir[3], up[3];
     float sun[4], amb[4] = { s->ambient[0], s->ambient[1], s->ambient[2], 1 };
     float r = (float)s->zfar;
-    static const int corner[4][2] = { { -1, 1 }, { 1, 1 }, { 1, -1 }, { -1, -1 } };
+    static const int corner[4][2] = { { -1, 1 }, { 1, 1 }, { 1, -1 },
+                                      { -1, -1 } };
 
     load_perspective(s);
     scene_view_matrix(s, t, view);

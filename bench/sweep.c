@@ -288,7 +288,8 @@ int main(int argc, char **argv)
     fclose(runs);
     snprintf(path, sizeof path, "%s/%s", o.outdir,
              o.quick ? "sweep-quick.png" : "sweep.png");
-    if (sbs_chart_sweep(all, n, "HOW FRAME TIME GROWS: LIBIRISGL AND LLVMPIPE", path))
+    if (sbs_chart_sweep(all, n, "HOW FRAME TIME GROWS: LIBIRISGL AND "
+                        "LLVMPIPE", path))
         bench_fail("cannot write %s", path);
     printf("# chart: %s\n", path);
     sbs_mesa_done();
