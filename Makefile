@@ -345,8 +345,9 @@ demo-run: all
 
 # --- bench and figures (bench/README.md) ------------------------------------
 #
-#   make bench        polygon-rate and thesis-scene benches, table on stdout,
-#                     CSV and chart under bench/results/ (a few minutes)
+#   make bench        polygon-rate, thesis-scene and side-by-side benches,
+#                     tables on stdout, CSV and charts under bench/results/
+#                     (a few minutes)
 #   make bench-quick  the same programs, fewer repetitions (under a minute)
 #   make figures      the thesis's comparisons as PNGs in out/figures/, and
 #                     the bridge scene in every mode in out/figures/gallery/
@@ -402,6 +403,7 @@ speed-table:
 bench-quick: $(BENCH_BIN)
 	$(BENCH_DIR)/polyrate --quick -o $(BENCH_RESULTS)
 	$(if $(BENCH_SCENE),$(BENCH_SCENE) --quick -o $(BENCH_RESULTS),@$(BENCH_NO_SCENE))
+	$(if $(BENCH_SBS),$(BENCH_DIR)/sidebyside --quick -o $(BENCH_RESULTS),@$(BENCH_NO_SCENE))
 
 figures: $(BENCH_DIR)/figures $(TOOLBIN)/irisrender ships
 	$(BENCH_DIR)/figures $(FIGURES_DIR)
