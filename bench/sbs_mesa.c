@@ -98,9 +98,9 @@ void sbs_mesa_done(void)
     bound = NULL;
 }
 
-/* Each scene draws into its own RGBA buffer (OSMesa keeps a framebuffer
- * per size); a cleared and finished frame makes sure its depth buffer
- * exists before anything is timed. */
+/* Each scene draws into its own RGBA buffer; a cleared and finished
+ * frame after making it current sets its framebuffer (and depth buffer)
+ * up before anything is timed. */
 void sbs_mesa_bind(struct sbs_scene *sc)
 {
     if (bound == sc)
