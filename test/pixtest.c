@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base.h"
 #include "harness.h"
 #include "irisgl.h"
 
@@ -196,6 +197,7 @@ void pt_target_init(pt_target *pt, int w, int h)
     pt->t.clip.right = w - 1;
     pt->t.clip.bottom = 0;
     pt->t.clip.top = h - 1;
+    pt->t.tile = pt->t.clip;
 }
 
 void pt_target_clear(pt_target *pt)
@@ -333,14 +335,10 @@ static void collect(const char *msg, void *user)
 {
     size_t n = strlen(msg);
     (void)user;
-    if (warn_len + n + 2 > warn_cap) {
-        size_t cap = (warn_len + n + 2) * 2;
-        char *p = realloc(warn_buf, cap);
-        if (!p)
-            return;
-        warn_buf = p;
-        warn_cap = cap;
-    }
+    char *p = igl_grow(warn_buf, &warn_cap, warn_len + n + 2, 1);
+    if (!p)
+        return;
+    warn_buf = p;
     memcpy(warn_buf + warn_len, msg, n);
     warn_len += n;
     warn_buf[warn_len++] = '\n';
