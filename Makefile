@@ -756,7 +756,3 @@ test-run: $(TEST_EXTRA)
 
 # header dependencies written by -MMD (see DEPFLAGS)
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
-
-# make test builds every test program: also those that blocks after the
-# test-run rule add to TEST_EXTRA (its prerequisites expand where it stands)
-test-run: $(TEST_EXTRA)
