@@ -248,7 +248,7 @@ $(BUILD)/test/test_%: $(BUILD)/test/test_%.o $(TEST_COMMON_OBJ) $(LIB_A)
 test check: deps
 	@$(MAKE) --no-print-directory test-run
 
-test-run: all $(TEST_BIN)
+test-run: all $(TEST_BIN) $(TEST_EXTRA)
 	@BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
 	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
@@ -688,10 +688,11 @@ clean:
 
 distclean: clean
 
-# make test also builds every block's extra test programs (the ships', the
-# compatibility proof's, the fuzz runners'): TEST_EXTRA is complete only
-# here, at the end of the file, where the prerequisite list is read
+# --- make test builds every extra test program: blocks above add to
+# TEST_EXTRA after test-run is written, and make takes a rule's
+# prerequisites where the rule stands, so they are named again here
 test-run: $(TEST_EXTRA)
+# --- end of the test extras ----------------------------------------------
 
 # header dependencies written by -MMD (see DEPFLAGS)
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
