@@ -22,7 +22,11 @@ void igl_light_state_init(struct igl_lighting *l);
 
 /* True when vertices are lit: MVIEWING with a material and an lmodel
  * other than 0 bound (lmbind(3G)). */
-int igl_light_enabled(const struct igl_state *st);
+static inline int igl_light_enabled(const struct igl_state *st)
+{
+    return st->m.mode == MVIEWING && st->light.material != 0 &&
+           st->light.lmodel != 0;
+}
 
 /* lmcolor: a colour command while lighting is on may change the bound
  * material instead of the current colour.  Returns 1 if it did (or was
@@ -35,6 +39,10 @@ int igl_light_color_command(struct igl_context *c, struct igl_state *st,
 void igl_light_vertex(struct igl_context *c, struct igl_state *st,
                       const float eye[3], const float normal[3],
                       float front[4], float back[4]);
+
+/* Whether lighting reads the vertices' eye-space positions (a local
+ * light or a local viewer); otherwise igl_light_vertex ignores eye. */
+int igl_light_needs_eye(struct igl_context *c, struct igl_state *st);
 
 /* Whether the bound lighting model asks for two-sided lighting. */
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st);
