@@ -4,26 +4,36 @@
  * banner and result files for the bench programs (see bench.h).
  */
 #include "bench.h"
+#include "vec.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
 
-double bench_now(void)
+static double clock_seconds(clockid_t id)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(id, &ts);
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+double bench_now(void)
+{
+    return clock_seconds(CLOCK_MONOTONIC);
 }
 
 double bench_cpu_now(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+    return clock_seconds(CLOCK_THREAD_CPUTIME_ID);
+}
+
+double bench_process_cpu_now(void)
+{
+    return clock_seconds(CLOCK_PROCESS_CPUTIME_ID);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -36,6 +46,32 @@ double bench_median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double bench_random(uint32_t *state)
+{
+    *state ^= *state << 13;
+    *state ^= *state >> 17;
+    *state ^= *state << 5;
+    return (double)*state / 4294967296.0;
+}
+
+double bench_circumradius(int verts, double area)
+{
+    if (verts == 3)
+        return sqrt(4.0 * area / sqrt(3.0)) / sqrt(3.0);
+    return sqrt(area) / sqrt(2.0);
+}
+
+void bench_tilted_normal(uint32_t *state, float out[3])
+{
+    double n[3];
+    n[0] = bench_random(state) * 1.2 - 0.6;
+    n[1] = bench_random(state) * 1.2 - 0.6;
+    n[2] = 1.0;
+    igl_normalize3(n);
+    for (int k = 0; k < 3; k++)
+        out[k] = (float)n[k];
 }
 
 static const unsigned int *visible_frame(long *npixels)
@@ -116,8 +152,9 @@ void bench_print_machine(FILE *fp)
     char version[12] = "";
     gversion(version);
     fprintf(fp, "# machine: %s, %d logical cores (/proc/cpuinfo); "
-                "single-threaded, one core used\n",
-            bench_cpu_model(), bench_cpu_count());
+                "libirisgl drawing on %d thread%s\n",
+            bench_cpu_model(), bench_cpu_count(), bench_threads(),
+            bench_threads() == 1 ? "" : "s");
 #ifdef __VERSION__
     fprintf(fp, "# compiler: %s (%s)\n", BENCH_CC, __VERSION__);
 #else
@@ -125,6 +162,31 @@ void bench_print_machine(FILE *fp)
 #endif
     fprintf(fp, "# flags (library and bench): %s\n", BENCH_CFLAGS);
     fprintf(fp, "# library: libirisgl %s\n", version);
+}
+
+/* Referenced weakly, under names of their own so that the header's
+ * declarations (when the library has them) cannot clash: the bench then
+ * builds and runs against a library without them. */
+extern void bench_irisgl_set_threads(int n)
+    __asm__("irisgl_set_threads") __attribute__((weak));
+extern int bench_irisgl_get_threads(void)
+    __asm__("irisgl_get_threads") __attribute__((weak));
+
+int bench_can_thread(void)
+{
+    return bench_irisgl_set_threads != NULL &&
+           bench_irisgl_get_threads != NULL;
+}
+
+void bench_set_threads(int n)
+{
+    if (bench_can_thread())
+        bench_irisgl_set_threads(n);
+}
+
+int bench_threads(void)
+{
+    return bench_can_thread() ? bench_irisgl_get_threads() : 1;
 }
 
 FILE *bench_open_result(const char *dir, const char *name)
@@ -138,6 +200,17 @@ FILE *bench_open_result(const char *dir, const char *name)
     if (!fp)
         bench_fail("cannot write %s: %s", path, strerror(errno));
     return fp;
+}
+
+void bench_help_or_bad_option(const char *prog, const char *arg,
+                              const char *usage)
+{
+    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        fputs(usage, stdout);
+        exit(0);
+    }
+    fprintf(stderr, "%s: unknown option '%s'\n%s", prog, arg, usage);
+    exit(2);
 }
 
 void bench_fail(const char *fmt, ...)
