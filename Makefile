@@ -45,13 +45,13 @@ endif
 # --- end of SANITIZE=clang
 
 # --- make test SANITIZE=thread: ThreadSanitizer over the drawing threads
-# (lib/tiles_pool.c) and everything else; its own build tree.
+# (lib/bands/band_pool.c) and everything else; its own build tree.
 ifeq ($(SANITIZE),thread)
 BUILD   := build-tsan
 TOOLBIN := $(BUILD)/bin
 SANFLAGS := -fsanitize=thread -fno-omit-frame-pointer
 # report_signal_unsafe=0: the fatal-signal handler writes a sleeping
-# single-buffered program's last frame on purpose (lib/pace.c).
+# single-buffered program's last frame on purpose (lib/output/pace.c).
 export TSAN_OPTIONS ?= suppressions=$(CURDIR)/test/tsan.supp \
     report_signal_unsafe=0
 endif
@@ -85,12 +85,16 @@ ALL_CPPFLAGS := -Iinclude -Ilib/base -D_POSIX_C_SOURCE=200809L $(DEPFLAGS) \
 ALL_CFLAGS   := $(STD) $(WARN) $(SANFLAGS) $(CFLAGS)
 ALL_LDFLAGS  := $(SANFLAGS) $(LDFLAGS)
 LIB_LIBS     := $(PNG_LIBS) $(EXR_LIBS) -lm
-# --- drawing threads (lib/tiles_pool.c): POSIX threads
+# --- drawing threads (lib/bands/band_pool.c): POSIX threads
 ALL_CFLAGS += -pthread
 LIB_LIBS   += -pthread
 # --- end of drawing threads
 
-LIB_SRC := $(wildcard lib/*.c lib/base/*.c lib/model/*.c)
+# lib/ is one folder per pipeline stage (lib/README.md); its headers are
+# found by name, so a stage includes another's door as "raster.h".
+LIB_DIRS := $(sort $(patsubst %/,%,$(dir $(wildcard lib/*/*.[ch]))))
+LIB_INC  := $(addprefix -I,$(LIB_DIRS))
+LIB_SRC := $(wildcard lib/*/*.c)
 LIB_OBJ := $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
 LIB_PIC := $(LIB_SRC:lib/%.c=$(BUILD)/pic/%.o)
 LIB_A   := $(BUILD)/libirisgl.a
@@ -125,16 +129,16 @@ tools: $(CMD_BIN)
 
 # --- the library ----------------------------------------------------------
 
-$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*/*.h lib/*/*.def) \
         include/irisgl.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
+	$(CC) $(ALL_CPPFLAGS) $(LIB_INC) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -c $< -o $@
 
-$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*.h lib/*.def lib/*/*.h) \
+$(BUILD)/pic/%.o: lib/%.c $(wildcard lib/*/*.h lib/*/*.def) \
         include/irisgl.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
+	$(CC) $(ALL_CPPFLAGS) $(LIB_INC) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -fvisibility=hidden -fPIC -c $< -o $@
 
 $(LIB_A): $(LIB_OBJ)
@@ -258,7 +262,7 @@ $(BUILD)/test/test_ships_gnu89: $(BUILD)/test/test_ships.o \
 
 $(BUILD)/test/%.o: test/%.c $(wildcard test/*.h) include/irisgl.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Ilib $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
+	$(CC) $(ALL_CPPFLAGS) $(LIB_INC) $(PNG_CFLAGS) $(EXR_CFLAGS) $(ALL_CFLAGS) \
 	    -c $< -o $@
 
 $(BUILD)/test/test_%: $(BUILD)/test/test_%.o $(TEST_COMMON_OBJ) $(LIB_A)
@@ -319,11 +323,11 @@ $(FORTRAN_C): $(FORTRAN_DEPS)
 	@mkdir -p $(@D)
 	$(PYTHON) $(FORTRAN_GEN) include/irisgl.h --c $@
 
-$(FORTRAN_DIR)/fortran_calls.o: $(FORTRAN_C) lib/fortran.h
-	$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) -fvisibility=hidden -c $< -o $@
+$(FORTRAN_DIR)/fortran_calls.o: $(FORTRAN_C) lib/dispatch/fortran.h
+	$(CC) $(ALL_CPPFLAGS) $(LIB_INC) $(ALL_CFLAGS) -fvisibility=hidden -c $< -o $@
 
-$(FORTRAN_DIR)/fortran_calls.pic.o: $(FORTRAN_C) lib/fortran.h
-	$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) -fvisibility=hidden -fPIC \
+$(FORTRAN_DIR)/fortran_calls.pic.o: $(FORTRAN_C) lib/dispatch/fortran.h
+	$(CC) $(ALL_CPPFLAGS) $(LIB_INC) $(ALL_CFLAGS) -fvisibility=hidden -fPIC \
 	    -c $< -o $@
 
 $(LIB_A): $(FORTRAN_DIR)/fortran_calls.o
@@ -488,7 +492,7 @@ bench-sweep: $(BENCH_DIR)/sweep
 #
 # One libFuzzer target per parser, one for the API and one for re-entry
 # from warning handlers (reenter: the API's decoder, called back from
-# every warning; it reads lib/context.h).  `make test` runs
+# every warning; it reads lib/core/context.h).  `make test` runs
 # each as a plain program over its committed corpus (test/fuzz/corpus/T);
 #   make fuzz T=scene SECONDS=60
 # runs a campaign with clang (T: scene shipcoord objdata matlib api
@@ -502,7 +506,7 @@ TEST_EXTRA   += $(FUZZ_TARGETS:%=$(BUILD)/test/test_fuzz_%)
 $(FUZZ_OBJ_DIR)/%.o: test/fuzz/%.c test/fuzz/fuzz.h include/irisgl.h \
         test/fuzz/fuzz_api.c $(wildcard cmd/scene.h)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Icmd -Ilib $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CPPFLAGS) -Icmd $(LIB_INC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/test/test_fuzz_%: test/fuzz/runner.c $(FUZZ_OBJ_DIR)/fuzz_%.o \
         $(FUZZ_OBJ_DIR)/fuzz_util.o $(SCENE_OBJ) $(LIB_A)
@@ -522,7 +526,7 @@ fuzz:
 	@$(MAKE) --no-print-directory CC=clang BUILD=$(FUZZ_BUILD) \
 	    SANFLAGS='$(FUZZ_SAN) -fsanitize=fuzzer-no-link' \
 	    $(FUZZ_BUILD)/libirisgl.a $(FUZZ_SCENE_OBJ)
-	clang $(ALL_CPPFLAGS) -Icmd -Ilib -std=c11 -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer \
+	clang $(ALL_CPPFLAGS) -Icmd $(LIB_INC) -std=c11 -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer \
 	    -o $(FUZZ_BUILD)/fuzz_$(T) test/fuzz/fuzz_$(T).c test/fuzz/fuzz_util.c \
 	    $(FUZZ_SCENE_OBJ) $(FUZZ_BUILD)/libirisgl.a $(LIB_LIBS)
 	@mkdir -p $(FUZZ_BUILD)/corpus/$(T)
@@ -545,20 +549,20 @@ bench-cliffs: $(BENCH_DIR)/cliffs
 
 # --- live display (optional): SDL2 ------------------------------------------
 # IRISGL_DISPLAY=window shows windows on the desktop through SDL2 when
-# pkg-config finds it (Debian libsdl2-dev); without it lib/display_sdl.c
+# pkg-config finds it (Debian libsdl2-dev); without it lib/output/display_sdl.c
 # builds as a stub and the library is headless only.
 
 SDL_CFLAGS := $(shell $(PKG_CONFIG) --cflags sdl2 2>/dev/null)
 SDL_LIBS   := $(shell $(PKG_CONFIG) --libs sdl2 2>/dev/null)
 ifneq ($(SDL_LIBS),)
-$(BUILD)/lib/display_sdl.o $(BUILD)/pic/display_sdl.o: \
+$(BUILD)/lib/output/display_sdl.o $(BUILD)/pic/output/display_sdl.o: \
     ALL_CPPFLAGS += -DIGL_HAVE_SDL2 $(SDL_CFLAGS)
 LIB_LIBS += $(SDL_LIBS)
 # with Xlib, a lost X server is caught (display_sdl.c) instead of ending
 # the program
 X11_LIBS := $(shell $(PKG_CONFIG) --libs x11 2>/dev/null)
 ifneq ($(X11_LIBS),)
-$(BUILD)/lib/display_sdl.o $(BUILD)/pic/display_sdl.o: \
+$(BUILD)/lib/output/display_sdl.o $(BUILD)/pic/output/display_sdl.o: \
     ALL_CPPFLAGS += -DIGL_HAVE_X11 $(shell $(PKG_CONFIG) --cflags x11)
 LIB_LIBS += $(X11_LIBS)
 endif

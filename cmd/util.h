@@ -56,7 +56,7 @@ void tool_close_input(FILE *fp);
  * "-").  On any failure, and on SIGINT/SIGTERM/SIGHUP, the temporary is
  * removed, so no partial file is left behind.  The temporary is made,
  * committed and discarded by the library's one registry
- * (irisgl_tempfile_*, lib/tempfile.c), the same that writes its frames:
+ * (irisgl_tempfile_*, lib/output/tempfile.c), the same that writes its frames:
  * this is only a stdio stream over it. */
 struct tool_output {
     FILE *fp;

@@ -2,7 +2,7 @@
 /*
  * exr_read.c - the tests' OpenEXR reader (see exr_read.h).
  *
- * Test-side only: it reads back what lib/image_exr.c writes, and whatever
+ * Test-side only: it reads back what lib/output/image_exr.c writes, and whatever
  * the renderer's tests write later, through OpenEXR's C core.  Each
  * channel is decoded in its own file type into a planar scratch plane
  * (HALF as HALF, FLOAT as FLOAT, UINT as UINT) and converted here; the

@@ -4,7 +4,7 @@
  * test_light, test_objects, test_output, test_compat): windows, pixel
  * checks, warning capture, child processes, and a test-side matrix
  * toolkit written from the definitions (row vectors, p' = p M), so that
- * expected matrices are computed independently of lib/matrix.c.
+ * expected matrices are computed independently of lib/vertex/matrix.c.
  */
 #ifndef TEST_GLFIX_H
 #define TEST_GLFIX_H

@@ -237,8 +237,11 @@ else
         "rc=$rc" "$(cat "$T/fake.check")"
 fi
 $GEN "$T/inc/irisgl.h" --c "$T/fake.c" --list "$T/fake.list"
+# lib/ is one folder per stage; the binding finds their headers by name
+lib_inc=$(for d in lib/*/; do printf -- '-I%s ' "${d%/}"; done)
+# shellcheck disable=SC2086
 check "the build still generates the binding (without them)" \
-    $CC -std=c11 -Wall -Wextra -Werror -I"$T/inc" -Ilib -c "$T/fake.c" \
+    $CC -std=c11 -Wall -Wextra -Werror -I"$T/inc" $lib_inc -c "$T/fake.c" \
     -o "$T/fake.o"
 want='integer*4 function fakebo(x, v, s, length, b); integer*2 x; real v(3); character*(*) s; integer*4 length; logical b'
 if grep -qF "$want" "$T/fake.list"; then

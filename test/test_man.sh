@@ -42,7 +42,7 @@ done
 # every IRISGL_* variable read in lib/ and cmd/ is in docs/environment.md
 missing=
 for v in $(grep -h -o -E '(getenv|igl_env_[a-z]+)\((c, )?"IRISGL_[A-Z_]+"' \
-               lib/*.c cmd/*.c | grep -o 'IRISGL_[A-Z_]*' | sort -u); do
+               lib/*/*.c cmd/*.c | grep -o 'IRISGL_[A-Z_]*' | sort -u); do
     grep -q "^| \`$v\`" docs/environment.md || missing="$missing $v"
 done
 if [ -z "$missing" ]; then ok "docs/environment.md lists every IRISGL_* variable"

@@ -12,7 +12,7 @@
  *   rotate(-twist,'z') rotate(-inc,'x') rotate(-azim,'z').
  *
  * The expected values come from glfix.c's small matrix toolkit or are
- * written out by hand; nothing here asks lib/matrix.c for an answer.
+ * written out by hand; nothing here asks lib/vertex/matrix.c for an answer.
  */
 #include "glfix.h"
 #include "harness.h"

@@ -5,7 +5,7 @@
 # generated FORTRAN include files and the generated public-domain font.
 . test/tap.sh
 missing=$(git ls-files 2>/dev/null | grep -E '\.(c|h|def|f|py|sh)$|^Makefile$|^\.ci/run$' |
-    grep -vxE 'test/compat/fig44\.c|include/f(gl|device)\.h|lib/font_fixed\.c' |
+    grep -vxE 'test/compat/fig44\.c|include/f(gl|device)\.h|lib/frame/font_fixed\.c' |
     while read -r f; do grep -q 'SPDX-License-Identifier' "$f" || echo "$f"; done)
 if ! git rev-parse --git-dir >/dev/null 2>&1; then
     ok "SPDX lines (not a git checkout: nothing to list) # SKIP no git"

@@ -8,7 +8,7 @@
  * defrasterfont(3G) fonts (bits left-justified, rows bottom to top) are
  * drawn bit for bit, and the default font is 9 wide and 16 high.
  *
- * Font 0's expected pixels come from lib/font_fixed.c read as text by
+ * Font 0's expected pixels come from lib/frame/font_fixed.c read as text by
  * this test (its own parser of the table), not from the library.
  */
 #include "base.h"
@@ -23,7 +23,7 @@ enum { W = 160, H = 48 };
 #define BG 0xff000000u
 #define INK 0xff40c0ffu
 
-/* ---- font 0 as written in lib/font_fixed.c -------------------------- */
+/* ---- font 0 as written in lib/frame/font_fixed.c -------------------------- */
 
 struct ref_char { int offset, w, h, xoff, yoff, width; };
 static struct ref_char ref_chars[128];
@@ -33,7 +33,7 @@ static long ref_nraster;
 static int load_reference(void)
 {
     size_t len;
-    char *text = test_slurp("lib/font_fixed.c", &len), *p;
+    char *text = test_slurp("lib/frame/font_fixed.c", &len), *p;
     size_t cap = 0;
     if (ref_nraster > 0) {
         free(text);
@@ -125,7 +125,7 @@ static long mismatches(const char *s, int x, int y,
 static void font0_every_printable_glyph_pixel_exact(void)
 {
     char line[17];
-    CHECK(load_reference(), "cannot read the table in lib/font_fixed.c");
+    CHECK(load_reference(), "cannot read the table in lib/frame/font_fixed.c");
     if (!ref_nraster)
         return;
     for (int first = 32; first < 127; first += 16) {
@@ -468,7 +468,7 @@ static void text_in_colour_map_window_through_writemask(void)
     charstr("M");
     writemask(0xfff);
     rectread(0, 0, 8, 15, px);
-    CHECK(load_reference(), "cannot read the table in lib/font_fixed.c");
+    CHECK(load_reference(), "cannot read the table in lib/frame/font_fixed.c");
     for (int j = 0; j < 16; j++)
         for (int i = 0; i < 9; i++) {
             const struct ref_char *r = &ref_chars['M'];

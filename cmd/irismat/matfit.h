@@ -4,7 +4,7 @@
  * equation for one white infinite light and an infinite viewer, and the
  * constrained least-squares fit of a material to target colours.
  *
- * For a surface point with N.L = ndl and N.H = ndh, lib/light.c computes
+ * For a surface point with N.L = ndl and N.H = ndh, lib/vertex/light.c computes
  * per channel
  *
  *   C = Cme + A*Cma + Cmd*max(ndl, 0) + [ndl > 0] Cms*max(ndh, 0)^Emss

@@ -30,7 +30,7 @@
 /* ====================================================================== */
 
 /* The widest frame number a pattern may ask for: the library's limit
- * for IRISGL_OUTPUT (lib/output.c), so -o and the variable accept the
+ * for IRISGL_OUTPUT (lib/output/output.c), so -o and the variable accept the
  * same patterns; a wider one is refused, never cut down in silence. */
 enum { FRAME_WIDTH_MAX = 63 };
 

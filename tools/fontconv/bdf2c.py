@@ -2,12 +2,12 @@
 # SPDX-License-Identifier: MIT
 """bdf2c.py - turns a BDF bitmap font into libirisgl's font 0 table.
 
-Usage (how lib/font_fixed.c was made; needs Debian's xfonts-base and
+Usage (how lib/frame/font_fixed.c was made; needs Debian's xfonts-base and
 pcf2bdf, the build does not):
 
     zcat /usr/share/fonts/X11/misc/9x15.pcf.gz > /tmp/9x15.pcf
     pcf2bdf -o /tmp/9x15.bdf /tmp/9x15.pcf
-    python3 tools/fontconv/bdf2c.py /tmp/9x15.bdf 16 > lib/font_fixed.c
+    python3 tools/fontconv/bdf2c.py /tmp/9x15.bdf 16 > lib/frame/font_fixed.c
 
 The second argument is the font height getheight reports (the ht of
 defrasterfont).  Only the printable ASCII characters 32..126 are taken;

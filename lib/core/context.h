@@ -511,9 +511,9 @@ struct igl_context {
     size_t scratch_size[4];
     struct igl_clip_work clip_work;
     struct igl_raster_work raster_work;
-    /* parallel rasterization (tiles.c, tiles_pool.c); NULL until used */
-    struct igl_tiles *tiles;
-    int tiles_failed;
+    /* parallel rasterization (bands.c, band_pool.c); NULL until used */
+    struct igl_bands *bands;
+    int bands_failed;
 
     /* ---- the textport (textport.c), hit codes (select.c) ---------- */
     struct igl_textport {

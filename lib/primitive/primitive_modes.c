@@ -14,7 +14,7 @@
 
 #include "fragment.h"
 #include "matrix.h"
-#include "tiles.h"
+#include "bands.h"
 
 /* ---- user clip planes --------------------------------------------------- */
 
@@ -224,11 +224,11 @@ void igl_prim_outline(struct igl_context *c, struct igl_window *w,
                 for (int dx = 0; dx < st->pntsize; dx++) {
                     float q[2] = { a[0] + (float)(dx - (st->pntsize - 1) / 2),
                                    a[1] + (float)(dy - (st->pntsize - 1) / 2) };
-                    igl_tiles_point(c, t, &m, q, p->z[i], p->color[i]);
+                    igl_bands_point(c, t, &m, q, p->z[i], p->color[i]);
                 }
             continue;
         }
-        igl_tiles_line(c, t, &m, a, p->z[i], p->color[i], b, p->z[j],
+        igl_bands_line(c, t, &m, a, p->z[i], p->color[i], b, p->z[j],
                        p->color[j], st->linewidth);
     }
 }

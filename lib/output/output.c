@@ -21,7 +21,7 @@
 #include "frame.h"
 #include "image.h"
 #include "planes.h"
-#include "tiles.h"
+#include "bands.h"
 
 /* A program that drew frames with nowhere to send them is told so once,
  * at exit: headless, a silent run that writes nothing looks like a
@@ -195,7 +195,7 @@ static int write_frame(struct igl_context *c, struct igl_window *w,
     float *depth = NULL;
     uint32_t *shown = NULL;
     int rc;
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     memset(&img, 0, sizeof img);
     img.width = w->fb.width;
     img.height = w->fb.height;

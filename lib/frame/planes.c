@@ -21,7 +21,7 @@
 #include "color.h"
 #include "fragment.h"
 #include "frame.h"
-#include "tiles.h"
+#include "bands.h"
 
 /* Planes of each system kind on the IRIS-4D/70G: the 4 system planes
  * beside the 24 colour planes, 2 for the pop-up menus (shared with the
@@ -171,7 +171,7 @@ void igl_planes_config_init(struct igl_config *cfg)
 void igl_planes_gconfig(struct igl_context *c, struct igl_window *w)
 {
     /* Planes given to the other kind lose what was drawn in them. */
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     if (!w->config.overlay_planes) {
         free(w->fb.plane[IGL_PLANE_OVER]);
         w->fb.plane[IGL_PLANE_OVER] = NULL;
@@ -288,7 +288,7 @@ unsigned int irisgl_rgba(const unsigned int *buffer, long x, long y)
     if (!w || !buffer || x < 0 || y < 0 || x >= w->fb.width ||
         y >= w->fb.height)
         return 0;
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     if ((const uint32_t *)buffer != w->fb.color[0] &&
         (const uint32_t *)buffer != w->fb.color[1]) {
         igl_warn(c, "irisgl_rgba", "not a colour buffer of the current "

@@ -30,7 +30,7 @@
 #include "frame.h"
 #include "pixel.h"
 #include "planes.h"
-#include "tiles.h"
+#include "bands.h"
 
 struct igl_xfer {
     float scale[4], bias[4];            /* pixeltransfer, r g b a */
@@ -481,7 +481,7 @@ static long read_display(Screencoord x1, Screencoord y1, Screencoord x2,
         igl_warn(c, "readdisplay", "NULL array (ignored)");
         return 0;
     }
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     for (long y = ya; y <= yb; y++)
         for (long x = xa; x <= xb; x++) {
             struct igl_window *w = igl_window_at(c, x, y);

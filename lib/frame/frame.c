@@ -20,7 +20,7 @@
 
 #include "fragment.h"
 #include "planes.h"
-#include "tiles.h"
+#include "bands.h"
 
 int igl_frame_alloc(struct igl_framebuffer *fb, int width, int height,
                     int doublebuffer)
@@ -182,7 +182,7 @@ void igl_frame_fill_rect(const struct igl_raster_target *t,
 
 /* Fills the clip rectangle of the draw buffers with rgba (through the
  * write mask and pattern of m, when given) and/or the z buffer with z;
- * the raster threads do it band by band (tiles.c). */
+ * the raster threads do it band by band (bands.c). */
 static void fill_rect(struct igl_context *c, struct igl_window *w,
                       int do_color, uint32_t rgba, int do_z, int32_t z,
                       const struct igl_raster_mode *m)
@@ -200,7 +200,7 @@ static void fill_rect(struct igl_context *c, struct igl_window *w,
     f.masked = m && (m->keepmask || m->pattern);
     if (f.masked)
         f.m = *m;
-    igl_tiles_fill(c, &t, &f);
+    igl_bands_fill(c, &t, &f);
 }
 
 /* The current colour as stored: packed RGBA, or the index. */
@@ -317,7 +317,7 @@ void igl_frame_write(struct igl_context *c, struct igl_window *w, long x1,
 {
     struct igl_raster_target t;
     long n = 0;
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;

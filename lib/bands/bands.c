@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tiles.c - recording primitives into batches and drawing a batch band
+ * bands.c - recording primitives into batches and drawing a batch band
  * by band.
  *
  * A batch is an arena of copied primitives (their target, mode and
@@ -12,19 +12,19 @@
  * many threads draw, and a band's colour and z stay in cache while all
  * of the batch's work on it is done, clears included.
  *
- * The main thread hands a batch to the pool (tiles_pool.c) as soon as it
+ * The main thread hands a batch to the pool (band_pool.c) as soon as it
  * holds enough work and the pool is idle, and goes on transforming the
  * next primitives into the other batch meanwhile; a batch that grows
  * past a bound while the pool is busy waits for it, so queued memory
  * stays bounded.  docs/design.md, "Parallel rasterization", says why.
  */
-#include "tiles.h"
+#include "bands.h"
 
 #include <stdlib.h>
 #include <string.h>
 
 #include "base.h"
-#include "tiles_int.h"
+#include "bands_int.h"
 
 /* Rows a band holds: a 1280-pixel band is 320 KB of colour and z. */
 #define BAND_ROWS 32
@@ -231,32 +231,32 @@ static int add_cmd(struct igl_batch *b, int kind, size_t state, size_t data,
 
 /* After a command: hands the batch to an idle pool once it holds enough
  * work, or to a busy one (waiting for it) once it is large. */
-static void after_record(struct igl_context *c, struct igl_tiles *tl)
+static void after_record(struct igl_context *c, struct igl_bands *tl)
 {
     struct igl_batch *b = tl->rec;
     if (b->work >= SUBMIT_WORK && !igl_pool_busy(tl))
-        igl_tiles_submit(c, tl);
+        igl_bands_submit(c, tl);
     else if (b->used >= BATCH_BYTES || b->ncmds >= BATCH_COMMANDS)
-        igl_tiles_submit(c, tl);
+        igl_bands_submit(c, tl);
     tl->inside = 0;
 }
 
 static void leave(struct igl_context *c)
 {
-    c->tiles->inside = 0;
+    c->bands->inside = 0;
 }
 
 /* The recording batch, ready for a command on t; NULL when threads are
- * off (draw at once).  The tiles are marked in use until leave(): a
+ * off (draw at once).  The band state is marked in use until leave(): a
  * signal handler that writes a frame (pace.c) must not sync then. */
 static struct igl_batch *recording(struct igl_context *c,
                                    const struct igl_raster_target *t)
 {
-    struct igl_tiles *tl = igl_tiles_get(c);
+    struct igl_bands *tl = igl_bands_get(c);
     if (!tl || tl->threads <= 1 || tl->inside)
         return NULL;
     if (bands_cover(tl->rec, t) < 0) {
-        igl_tiles_submit(c, tl);
+        igl_bands_submit(c, tl);
         if (bands_cover(tl->rec, t) < 0)
             return NULL;
     }
@@ -273,10 +273,10 @@ static void record_failed(struct igl_context *c, struct igl_batch *b,
     b->used = used;
     b->last_state = 0;
     leave(c);
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
 }
 
-void igl_tiles_polygon(struct igl_context *c,
+void igl_bands_polygon(struct igl_context *c,
                        const struct igl_raster_target *t,
                        const struct igl_raster_mode *m,
                        const struct igl_raster_polygon *p)
@@ -288,7 +288,7 @@ void igl_tiles_polygon(struct igl_context *c,
     /* Each band sets up all of a polygon's edges: one of many vertices
      * is drawn whole, after what came before it. */
     if (p->n > MANY_VERTICES)
-        igl_tiles_sync(c);
+        igl_bands_sync(c);
     if (p->n <= 0 || p->n > MANY_VERTICES || !(b = recording(c, t))) {
         igl_raster_fill_polygon(t, m, p);
         return;
@@ -327,14 +327,14 @@ void igl_tiles_polygon(struct igl_context *c,
                 PRIMITIVE_WORK + ((double)xmax - xmin) *
                 ((double)ymax - ymin) / (IGL_SUBPIXEL_ONE * IGL_SUBPIXEL_ONE)) < 0)
         goto failed;
-    after_record(c, c->tiles);
+    after_record(c, c->bands);
     return;
 failed:
     record_failed(c, b, used, 0);
     igl_raster_fill_polygon(t, m, p);
 }
 
-void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
                     const struct igl_raster_mode *m,
                     const float p0[2], double z0, const float c0[4],
                     const float p1[2], double z1, const float c1[4],
@@ -350,7 +350,7 @@ void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
      * bands is drawn whole, after what came before it. */
     int whole = !(hi - lo <= LONG_LINE_ROWS);
     if (whole)
-        igl_tiles_sync(c);
+        igl_bands_sync(c);
     if (whole || !(b = recording(c, t))) {
         igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
         return;
@@ -374,14 +374,14 @@ void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
     if (add_cmd(b, CMD_LINE, state, data, b0, b1,
                 PRIMITIVE_WORK + (hi - lo) * margin) < 0)
         goto failed;
-    after_record(c, c->tiles);
+    after_record(c, c->bands);
     return;
 failed:
     record_failed(c, b, used, 0);
     igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
 }
 
-void igl_tiles_point(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
                      const struct igl_raster_mode *m, const float p[2],
                      double z, const float col[4])
 {
@@ -406,14 +406,14 @@ void igl_tiles_point(struct igl_context *c, const struct igl_raster_target *t,
     pt->z = z;
     if (add_cmd(b, CMD_POINT, state, data, b0, b1, PRIMITIVE_WORK) < 0)
         goto failed;
-    after_record(c, c->tiles);
+    after_record(c, c->bands);
     return;
 failed:
     record_failed(c, b, used, 0);
     igl_raster_point(t, m, p, z, col);
 }
 
-void igl_tiles_fill(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
                     const struct igl_frame_fill *f)
 {
     struct igl_batch *b = recording(c, t);
@@ -439,7 +439,7 @@ void igl_tiles_fill(struct igl_context *c, const struct igl_raster_target *t,
     if (add_cmd(b, CMD_FILL, state, data, b0, b1,
                 PRIMITIVE_WORK * (double)(b1 - b0 + 1)) < 0)
         goto failed;
-    after_record(c, c->tiles);
+    after_record(c, c->bands);
     return;
 failed:
     record_failed(c, b, used, 0);

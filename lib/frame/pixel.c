@@ -32,7 +32,7 @@
 #include "frame.h"
 #include "pixel_xfer.h"
 #include "planes.h"
-#include "tiles.h"
+#include "bands.h"
 
 static struct igl_rect ordered(const struct igl_rect *r)
 {
@@ -49,7 +49,7 @@ int igl_pixel_target(struct igl_context *c, struct igl_window *w,
 {
     struct igl_rect v = ordered(&w->st.viewport);
     /* pixel writes and text draw straight into the framebuffer */
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     if (!igl_frame_target(c, w, t))
         return 0;
     if (t->clip.left < v.left) t->clip.left = v.left;
@@ -402,7 +402,7 @@ static unsigned long *read_values(struct igl_context *c, struct igl_window *w,
     if (!v)
         igl_warn(c, call, "out of memory for the rectangle (ignored)");
     else {
-        igl_tiles_sync(c);
+        igl_bands_sync(c);
         igl_frame_read(w, x1, y1, x2, y2, v);
     }
     return v;
@@ -518,7 +518,7 @@ void rectcopy(Screencoord x1, Screencoord y1, Screencoord x2, Screencoord y2,
      * source into a 64 x 64 window reads 4096 pixels.  write_rect takes
      * every value before it stores one, so overlapping copies still move
      * the old pixels. */
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     s.frame = w;
     s.frame_x = x1;
     s.frame_y = y1;

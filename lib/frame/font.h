@@ -10,7 +10,7 @@
 
 #include "context.h"
 
-/* A font in defrasterfont's own terms (lib/font_fixed.c is one). */
+/* A font in defrasterfont's own terms (lib/frame/font_fixed.c is one). */
 struct igl_font_source {
     int height;
     int nchars;

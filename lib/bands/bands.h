@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tiles.h - parallel rasterization.  Primitives that reach the raster
+ * bands.h - parallel rasterization.  Primitives that reach the raster
  * stage are recorded into a batch, binned into horizontal bands of the
  * framebuffer and drawn band by band by a pool of worker threads, each
  * band by one thread in the order the program drew, so every pixel gets
@@ -9,7 +9,7 @@
  *
  * Whoever touches the framebuffer other than through these calls (reads,
  * pixel writes, text, frame output, swapping, freeing buffers) calls
- * igl_tiles_sync first.
+ * igl_bands_sync first.
  */
 #ifndef IGL_TILES_H
 #define IGL_TILES_H
@@ -21,28 +21,28 @@
 /* The rasterizing threads in use (IRISGL_THREADS, or the cores this
  * process may run on), and setting them: 1 draws on the calling thread.
  * Setting waits for the work already recorded. */
-int igl_tiles_threads(struct igl_context *c);
-void igl_tiles_set_threads(struct igl_context *c, int n);
+int igl_bands_threads(struct igl_context *c);
+void igl_bands_set_threads(struct igl_context *c, int n);
 
 /* The raster stage's calls (raster.h, frame.h), recorded when threads
  * draw, else drawn at once.  Everything they point to is copied. */
-void igl_tiles_polygon(struct igl_context *c,
+void igl_bands_polygon(struct igl_context *c,
                        const struct igl_raster_target *t,
                        const struct igl_raster_mode *m,
                        const struct igl_raster_polygon *p);
-void igl_tiles_line(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
                     const struct igl_raster_mode *m,
                     const float p0[2], double z0, const float c0[4],
                     const float p1[2], double z1, const float c1[4],
                     int width);
-void igl_tiles_point(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
                      const struct igl_raster_mode *m, const float p[2],
                      double z, const float col[4]);
 /* A clear of t's clip rectangle (igl_frame_fill_rect). */
-void igl_tiles_fill(struct igl_context *c, const struct igl_raster_target *t,
+void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
                     const struct igl_frame_fill *f);
 
 /* Returns when everything recorded so far is in the framebuffer. */
-void igl_tiles_sync(struct igl_context *c);
+void igl_bands_sync(struct igl_context *c);
 
 #endif

@@ -31,7 +31,7 @@
 #include "matrix.h"
 #include "raster.h"
 #include "select.h"
-#include "tiles.h"
+#include "bands.h"
 
 /* ---- vertices -------------------------------------------------------- */
 
@@ -328,7 +328,7 @@ static void emit_polygon(struct igl_context *c, struct igl_window *w,
         igl_prim_outline(c, w, &t, &mode, &poly);
         return;
     }
-    igl_tiles_polygon(c, &t, &mode, &poly);
+    igl_bands_polygon(c, &t, &mode, &poly);
 }
 
 /* The line style's phase for a segment from clip position a to b: it
@@ -440,7 +440,7 @@ static void emit_line(struct igl_context *c, struct igl_window *w,
                              fmin(p0[1], p1[1]) - half,
                              fmax(p0[1], p1[1]) + half);
     }
-    igl_tiles_line(c, &t, &mode, p0, z0, ca.a, p1, z1, cb.a, st->linewidth);
+    igl_bands_line(c, &t, &mode, p0, z0, ca.a, p1, z1, cb.a, st->linewidth);
 }
 
 static void emit_point(struct igl_context *c, struct igl_window *w,
@@ -488,7 +488,7 @@ static void emit_point(struct igl_context *c, struct igl_window *w,
         for (int i = 0; i < st->pntsize; i++) {
             float q[2] = { p[0] + (float)(i - (st->pntsize - 1) / 2),
                            p[1] + (float)(j - (st->pntsize - 1) / 2) };
-            igl_tiles_point(c, &t, &mode, q, z, col);
+            igl_bands_point(c, &t, &mode, q, z, col);
         }
 }
 

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tiles_int.h - what the recording side (tiles.c) and the worker pool
- * (tiles_pool.c) of parallel rasterization share.
+ * bands_int.h - what the recording side (bands.c) and the worker pool
+ * (band_pool.c) of parallel rasterization share.
  */
 #ifndef IGL_TILES_INT_H
 #define IGL_TILES_INT_H
@@ -13,7 +13,7 @@
 #include <stdint.h>
 #include <sys/types.h>
 
-#include "tiles.h"
+#include "bands.h"
 
 /* One recorded primitive: its kind and where its state and data lie in
  * the batch's arena. */
@@ -40,7 +40,7 @@ struct igl_batch {
     double work;                /* estimated pixels touched */
 };
 
-struct igl_tiles {
+struct igl_bands {
     struct igl_context *c;
     int threads;                /* rasterizing threads; 1 draws at once */
     struct igl_batch batch[2];
@@ -62,16 +62,16 @@ struct igl_tiles {
     atomic_int busy;
 };
 
-/* The context's tiles, created on first use (NULL when memory runs
+/* The context's band state, created on first use (NULL when memory runs
  * out: then everything is drawn at once). */
-struct igl_tiles *igl_tiles_get(struct igl_context *c);
+struct igl_bands *igl_bands_get(struct igl_context *c);
 
 /* Whether a batch is being drawn (a hint: it may end any moment). */
-int igl_pool_busy(struct igl_tiles *tl);
+int igl_pool_busy(struct igl_bands *tl);
 
 /* Hands the recording batch to the pool, after waiting for the one it
  * draws; recording goes on in the other batch. */
-void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl);
+void igl_bands_submit(struct igl_context *c, struct igl_bands *tl);
 
 /* Whether the batch holds so little work that waiting for threads to
  * draw it would cost more than drawing it. */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tiles_pool.c - the worker threads that draw batches (tiles.c), and the
+ * band_pool.c - the worker threads that draw batches (bands.c), and the
  * waiting for them.
  *
  * One batch is drawn at a time, so batches reach the framebuffer in the
@@ -11,7 +11,7 @@
  * calling thread with no pool at all.
  */
 #define _GNU_SOURCE             /* sched_getaffinity, CPU_COUNT */
-#include "tiles_int.h"
+#include "bands_int.h"
 
 #include <sched.h>
 #include <signal.h>
@@ -36,15 +36,15 @@ static int cores_available(void)
 
 /* fork() copies only the calling thread: the child must not wait for
  * workers it does not have.  The handlers take no argument, so the
- * tiles they act on are kept here, set once by the first igl_tiles_get. */
-static struct igl_tiles *fork_tiles;
+ * band state they act on are kept here, set once by the first igl_bands_get. */
+static struct igl_bands *fork_bands;
 
-static void wait_idle_locked(struct igl_tiles *tl,
+static void wait_idle_locked(struct igl_bands *tl,
                              struct igl_raster_work *work);
 
 static void before_fork(void)
 {
-    struct igl_tiles *tl = fork_tiles;
+    struct igl_bands *tl = fork_bands;
     if (!tl)
         return;
     pthread_mutex_lock(&tl->lock);
@@ -53,13 +53,13 @@ static void before_fork(void)
 
 static void after_fork_parent(void)
 {
-    if (fork_tiles)
-        pthread_mutex_unlock(&fork_tiles->lock);
+    if (fork_bands)
+        pthread_mutex_unlock(&fork_bands->lock);
 }
 
 static void after_fork_child(void)
 {
-    struct igl_tiles *tl = fork_tiles;
+    struct igl_bands *tl = fork_bands;
     if (!tl)
         return;
     free(tl->workers);
@@ -70,16 +70,16 @@ static void after_fork_child(void)
     pthread_mutex_unlock(&tl->lock);
 }
 
-/* ---- the tiles -------------------------------------------------------- */
+/* ---- the band state ----------------------------------------------------- */
 
-struct igl_tiles *igl_tiles_get(struct igl_context *c)
+struct igl_bands *igl_bands_get(struct igl_context *c)
 {
-    struct igl_tiles *tl = c->tiles;
+    struct igl_bands *tl = c->bands;
     long n;
-    if (tl || c->tiles_failed)
+    if (tl || c->bands_failed)
         return tl;
     if (!(tl = calloc(1, sizeof *tl))) {
-        c->tiles_failed = 1;
+        c->bands_failed = 1;
         return NULL;
     }
     tl->c = c;
@@ -93,15 +93,15 @@ struct igl_tiles *igl_tiles_get(struct igl_context *c)
     tl->threads = cores_available();
     if (igl_env_long(c, "IRISGL_THREADS", 1, MAX_THREADS, &n) > 0)
         tl->threads = (int)n;
-    if (!fork_tiles) {
-        fork_tiles = tl;
+    if (!fork_bands) {
+        fork_bands = tl;
         pthread_atfork(before_fork, after_fork_parent, after_fork_child);
     }
-    c->tiles = tl;
+    c->bands = tl;
     return tl;
 }
 
-int igl_pool_busy(struct igl_tiles *tl)
+int igl_pool_busy(struct igl_bands *tl)
 {
     return atomic_load_explicit(&tl->busy, memory_order_relaxed);
 }
@@ -110,7 +110,7 @@ int igl_pool_busy(struct igl_tiles *tl)
 
 /* With the lock held and a band left to claim: claims it and draws it
  * without the lock; the last band done makes the pool idle. */
-static void draw_next_band(struct igl_tiles *tl, struct igl_raster_work *work)
+static void draw_next_band(struct igl_bands *tl, struct igl_raster_work *work)
 {
     struct igl_batch *b = tl->running;
     size_t band = tl->next_band++;
@@ -124,14 +124,14 @@ static void draw_next_band(struct igl_tiles *tl, struct igl_raster_work *work)
     }
 }
 
-static int band_waiting(const struct igl_tiles *tl)
+static int band_waiting(const struct igl_bands *tl)
 {
     return tl->running && tl->next_band < tl->running->nbands;
 }
 
 /* With the lock held: returns when no batch runs, drawing bands
  * meanwhile. */
-static void wait_idle_locked(struct igl_tiles *tl,
+static void wait_idle_locked(struct igl_bands *tl,
                              struct igl_raster_work *work)
 {
     while (tl->running) {
@@ -144,7 +144,7 @@ static void wait_idle_locked(struct igl_tiles *tl,
 
 static void *worker(void *arg)
 {
-    struct igl_tiles *tl = arg;
+    struct igl_bands *tl = arg;
     struct igl_raster_work work = { NULL, 0 };
     pthread_mutex_lock(&tl->lock);
     for (;;) {
@@ -162,7 +162,7 @@ static void *worker(void *arg)
 /* With the lock held: starts the workers still missing.  A thread that
  * cannot be started leaves its bands to the others, and to the thread
  * that waits. */
-static void start_workers(struct igl_tiles *tl)
+static void start_workers(struct igl_bands *tl)
 {
     sigset_t all, old;
     pthread_t *p;
@@ -187,7 +187,7 @@ static void start_workers(struct igl_tiles *tl)
     pthread_sigmask(SIG_SETMASK, &old, NULL);
 }
 
-static void stop_workers(struct igl_tiles *tl)
+static void stop_workers(struct igl_bands *tl)
 {
     pthread_mutex_lock(&tl->lock);
     tl->quit = 1;
@@ -201,7 +201,7 @@ static void stop_workers(struct igl_tiles *tl)
     pthread_mutex_unlock(&tl->lock);
 }
 
-void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl)
+void igl_bands_submit(struct igl_context *c, struct igl_bands *tl)
 {
     struct igl_batch *b = tl->rec;
     if (!b->ncmds)
@@ -220,9 +220,9 @@ void igl_tiles_submit(struct igl_context *c, struct igl_tiles *tl)
     igl_batch_clear(tl->rec);
 }
 
-void igl_tiles_sync(struct igl_context *c)
+void igl_bands_sync(struct igl_context *c)
 {
-    struct igl_tiles *tl = c->tiles;
+    struct igl_bands *tl = c->bands;
     /* inside: a signal handler interrupted this thread in the middle of
      * recording; the frame it writes goes without the batch. */
     if (!tl || tl->threads <= 1 || tl->inside)
@@ -238,7 +238,7 @@ void igl_tiles_sync(struct igl_context *c)
             igl_batch_draw_band(tl->rec, band, &c->raster_work);
         igl_batch_clear(tl->rec);
     } else {
-        igl_tiles_submit(c, tl);
+        igl_bands_submit(c, tl);
         pthread_mutex_lock(&tl->lock);
         wait_idle_locked(tl, &c->raster_work);
         pthread_mutex_unlock(&tl->lock);
@@ -246,15 +246,15 @@ void igl_tiles_sync(struct igl_context *c)
     tl->inside = 0;
 }
 
-int igl_tiles_threads(struct igl_context *c)
+int igl_bands_threads(struct igl_context *c)
 {
-    struct igl_tiles *tl = igl_tiles_get(c);
+    struct igl_bands *tl = igl_bands_get(c);
     return tl ? tl->threads : 1;
 }
 
-void igl_tiles_set_threads(struct igl_context *c, int n)
+void igl_bands_set_threads(struct igl_context *c, int n)
 {
-    struct igl_tiles *tl = igl_tiles_get(c);
+    struct igl_bands *tl = igl_bands_get(c);
     if (!tl)
         return;
     if (n < 1 || n > MAX_THREADS) {
@@ -262,7 +262,7 @@ void igl_tiles_set_threads(struct igl_context *c, int n)
                  "(ignored)", n, MAX_THREADS);
         return;
     }
-    igl_tiles_sync(c);
+    igl_bands_sync(c);
     if (n < tl->nworkers)
         stop_workers(tl);
     tl->threads = n;
@@ -272,10 +272,10 @@ void igl_tiles_set_threads(struct igl_context *c, int n)
 
 void irisgl_set_threads(int n)
 {
-    igl_tiles_set_threads(igl_context(), n);
+    igl_bands_set_threads(igl_context(), n);
 }
 
 int irisgl_get_threads(void)
 {
-    return igl_tiles_threads(igl_context());
+    return igl_bands_threads(igl_context());
 }
