@@ -9,7 +9,11 @@ the built objects (nm), so macros and inline helpers are seen as the
 compiler saw them.  Prints each circle (a strongly connected set of two
 or more files) and the files over the line limit; exits 1 on any.
 
-usage: layers.py BUILD_LIB_DIR [--max-lines N] [--graph]
+With --context HEADER it also counts the direct fields of struct
+igl_context (a nested struct or union counts as one) and fails at 25 or
+more.
+
+usage: layers.py BUILD_LIB_DIR [--root DIR] [--max-lines N] [--context H] [--graph]
 """
 import os, re, subprocess, sys
 
@@ -23,8 +27,11 @@ def main():
     graph = '--graph' in args
     if '--max-lines' in args:
         max_lines = int(args[args.index('--max-lines') + 1])
+    top = 'lib'
+    if '--root' in args:
+        top = args[args.index('--root') + 1]
     srcs = []
-    for root, _, files in os.walk('lib'):
+    for root, _, files in os.walk(top):
         for f in files:
             if f.endswith(('.c', '.h', '.def')):
                 srcs.append(os.path.join(root, f))
@@ -41,7 +48,7 @@ def main():
             if cand in edges:
                 edges[s].add(cand)
                 continue
-            cand = os.path.normpath(os.path.join('lib', name))
+            cand = os.path.normpath(os.path.join(top, name))
             if cand in edges:
                 edges[s].add(cand)
                 continue
@@ -53,7 +60,7 @@ def main():
     for s in srcs:
         if not s.endswith('.c'):
             continue
-        obj = os.path.join(objdir, os.path.relpath(s, 'lib'))[:-2] + '.o'
+        obj = os.path.join(objdir, os.path.relpath(s, top))[:-2] + '.o'
         if not os.path.exists(obj):
             continue
         out = subprocess.run(['nm', obj], capture_output=True, text=True).stdout
@@ -120,8 +127,49 @@ def main():
         if n > max_lines:
             bad += 1
             print('%s: %d lines (over %d)' % (s, n, max_lines))
+    if '--context' in args:
+        header = args[args.index('--context') + 1]
+        n = context_fields(header)
+        print('struct igl_context: %d direct fields' % n)
+        if n < 0 or n >= 25:
+            bad += 1
     print('%d files, %d circles, %d problems' % (len(srcs), len(sccs), bad))
     return 1 if bad else 0
+
+def context_fields(header):
+    """The members of struct igl_context at its top level, or -1."""
+    text = open(header, encoding='utf-8').read()
+    text = re.sub(r'/\*.*?\*/', ' ', text, flags=re.S)
+    text = re.sub(r'//[^\n]*', ' ', text)
+    m = re.search(r'struct\s+igl_context\s*\{', text)
+    if not m:
+        return -1
+    depth, count, i = 1, 0, m.end()
+    while i < len(text) and depth:
+        ch = text[i]
+        if ch == '{':
+            depth += 1
+        elif ch == '}':
+            depth -= 1
+        elif ch == ';' and depth == 1:
+            # "int a, b;" declares two fields
+            count += 1 + stmt_commas(text, i)
+        i += 1
+    return count if depth == 0 else -1
+
+def stmt_commas(text, end):
+    """Commas at the top level of the declaration ending at end."""
+    start = max(text.rfind(';', 0, end), text.rfind('{', 0, end),
+                text.rfind('}', 0, end)) + 1
+    body, depth, n = text[start:end], 0, 0
+    for ch in body:
+        if ch in '([':
+            depth += 1
+        elif ch in ')]':
+            depth -= 1
+        elif ch == ',' and depth == 0:
+            n += 1
+    return n
 
 if __name__ == '__main__':
     sys.exit(main())
