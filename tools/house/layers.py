@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """layers.py - reads lib/'s dependency graph from the code and reports
-its circles (issue 22, "no circles").
+its circles (docs/design.md, "The pipeline").
 
 A file depends on another when it includes it, or when it calls (or
 reads) a symbol that the other file alone defines.  Symbols come from
