@@ -13,47 +13,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "api_int.h"
 #include "color.h"
 #include "fragment.h"
 #include "frame.h"
 #include "light.h"
 #include "matrix.h"
 #include "object.h"
-#include "ops.h"
 #include "planes.h"
 #include "primitive.h"
 
-/* ---- packing ---------------------------------------------------------- */
-
-static void submit(struct igl_op *op)
-{
-    igl_submit(igl_context(), op);
-}
-
-static void op0(enum igl_opcode code)
-{
-    struct igl_op op = { .code = code };
-    submit(&op);
-}
-
-static void opi(enum igl_opcode code, long a, long b, long c, long d,
-                int nargs)
-{
-    struct igl_op op = { .code = code, .nargs = nargs };
-    op.a[0].i = a;
-    op.a[1].i = b;
-    op.a[2].i = c;
-    op.a[3].i = d;
-    submit(&op);
-}
-
-static void opf(enum igl_opcode code, const float *v, int nargs)
-{
-    struct igl_op op = { .code = code, .nargs = nargs };
-    for (int k = 0; k < nargs; k++)
-        op.a[k].f = v[k];
-    submit(&op);
-}
+/* ---- packing (op0, opi, opf, opdata: api_int.h) ----------------------- */
 
 static void opf3(enum igl_opcode code, float x, float y, float z)
 {
@@ -65,16 +35,6 @@ static void opf4(enum igl_opcode code, float x, float y, float z, float w)
 {
     float v[4] = { x, y, z, w };
     opf(code, v, 4);
-}
-
-static void opdata(enum igl_opcode code, long a0, long a1, int nargs,
-                   const float *data, long ndata)
-{
-    struct igl_op op = { .code = code, .nargs = nargs, .data = data,
-                         .ndata = ndata };
-    op.a[0].i = a0;
-    op.a[1].i = a1;
-    submit(&op);
 }
 
 static struct igl_window *query_window(const char *call)
@@ -714,6 +674,11 @@ void lmbind(short target, short index)
 }
 
 void lmcolor(long mode) { opi(IGL_OP_LMCOLOR, mode, 0, 0, 0, 1); }
+
+/* ---- attributes (attrib.c) -------------------------------------------- */
+
+void pushattributes(void) { op0(IGL_OP_PUSHATTRIBUTES); }
+void popattributes(void) { op0(IGL_OP_POPATTRIBUTES); }
 
 /* ---- callfunc ---------------------------------------------------------- */
 

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * attrib.c - the attribute stack.
+ * attrib.c - the attribute stack (the handlers; pushattributes and
+ * popattributes are packed in api.c).
  *
  * pushattributes(3G) saves "the global state attributes" its page lists
  * (backbuffer, frontbuffer, color, RGB color, linewidth, raster font,
@@ -12,8 +13,6 @@
  * provided.
  */
 #include "attrib.h"
-
-#include "ops.h"
 
 static void save(const struct igl_state *st, struct igl_attributes *a)
 {
@@ -68,16 +67,4 @@ void igl_attrib_pop(struct igl_context *c)
         return;
     }
     restore(&w->st, &w->st.attr_stack[--w->st.attr_depth]);
-}
-
-void pushattributes(void)
-{
-    struct igl_op op = { .code = IGL_OP_PUSHATTRIBUTES };
-    igl_submit(igl_context(), &op);
-}
-
-void popattributes(void)
-{
-    struct igl_op op = { .code = IGL_OP_POPATTRIBUTES };
-    igl_submit(igl_context(), &op);
 }

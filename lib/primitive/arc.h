@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * arc.h - arcs, screen boxes, shaded polygons, bounding boxes and the
- * screen-to-world mapping (arc.c).
+ * arc.h - arcs, screen boxes, shaded polygons and bounding boxes
+ * (arc.c).
  */
 #ifndef IGL_ARC_H
 #define IGL_ARC_H

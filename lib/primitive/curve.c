@@ -18,7 +18,6 @@
 #include <string.h>
 
 #include "matrix.h"
-#include "ops.h"
 #include "primitive.h"
 
 /* Defaults when a program sets none (the manual gives none). */
@@ -330,90 +329,3 @@ void igl_patch_rpatch(struct igl_context *c, const float *g, long nfloats)
     draw_patch(c, "rpatch", g, nfloats, 4);
 }
 
-/* ---- entry points (recorded) ------------------------------------------- */
-
-static void submit(enum igl_opcode code, int nargs, long a0, long a1,
-                   const float *data, long ndata)
-{
-    const long args[2] = { a0, a1 };
-    igl_submit_ints(code, nargs, args, data, ndata);
-}
-
-void defbasis(long id, const Matrix mat)
-{
-    if (mat)
-        submit(IGL_OP_DEFBASIS, 1, id, 0, &mat[0][0], 16);
-}
-
-void curvebasis(short id) { submit(IGL_OP_CURVEBASIS, 1, id, 0, NULL, 0); }
-void curveprecision(short n)
-{
-    submit(IGL_OP_CURVEPRECISION, 1, n, 0, NULL, 0);
-}
-void curveit(short n) { submit(IGL_OP_CURVEIT, 1, n, 0, NULL, 0); }
-void patchbasis(long u, long v) { submit(IGL_OP_PATCHBASIS, 2, u, v, NULL, 0); }
-void patchprecision(long u, long v)
-{
-    submit(IGL_OP_PATCHPRECISION, 2, u, v, NULL, 0);
-}
-void patchcurves(long u, long v) { submit(IGL_OP_PATCHCURVES, 2, u, v, NULL, 0); }
-
-void crv(const Coord geom[4][3])
-{
-    if (geom)
-        submit(IGL_OP_CRVN, 0, 0, 0, &geom[0][0], 12);
-}
-
-void rcrv(const Coord geom[4][4])
-{
-    if (geom)
-        submit(IGL_OP_RCRVN, 0, 0, 0, &geom[0][0], 16);
-}
-
-static int point_count_ok(const char *call, long n, const void *geom)
-{
-    if (n < 4 || !geom || n > 0x7fffffffL / 4) {
-        igl_warn(igl_context(), call, "needs at least 4 control points "
-                 "(ignored)");
-        return 0;
-    }
-    return 1;
-}
-
-void crvn(long n, const Coord geom[][3])
-{
-    if (point_count_ok("crvn", n, geom))
-        submit(IGL_OP_CRVN, 0, 0, 0, &geom[0][0], 3 * n);
-}
-
-void rcrvn(long n, const Coord geom[][4])
-{
-    if (point_count_ok("rcrvn", n, geom))
-        submit(IGL_OP_RCRVN, 0, 0, 0, &geom[0][0], 4 * n);
-}
-
-static void submit_patch(enum igl_opcode code, const float *const *g, int n)
-{
-    float data[64];
-    for (int k = 0; k < n; k++) {
-        if (!g[k])
-            return;
-        memcpy(data + 16 * k, g[k], 16 * sizeof(float));
-    }
-    submit(code, 0, 0, 0, data, 16 * n);
-}
-
-void patch(const Matrix gx, const Matrix gy, const Matrix gz)
-{
-    const float *g[3] = { gx ? &gx[0][0] : NULL, gy ? &gy[0][0] : NULL,
-                          gz ? &gz[0][0] : NULL };
-    submit_patch(IGL_OP_PATCH, g, 3);
-}
-
-void rpatch(const Matrix gx, const Matrix gy, const Matrix gz,
-            const Matrix gw)
-{
-    const float *g[4] = { gx ? &gx[0][0] : NULL, gy ? &gy[0][0] : NULL,
-                          gz ? &gz[0][0] : NULL, gw ? &gw[0][0] : NULL };
-    submit_patch(IGL_OP_RPATCH, g, 4);
-}

@@ -40,4 +40,18 @@ void igl_nurbs_bgncurve(struct igl_context *c);
 void igl_nurbs_endcurve(struct igl_context *c);
 void igl_nurbs_setproperty(struct igl_context *c, float value, long property);
 
+/* getnurbsproperty's door: the value of property in *value, or -1 when
+ * property is not one of N_PIXEL_TOLERANCE..N_TMP6. */
+int igl_nurbs_getproperty(struct igl_context *c, long property, float *value);
+
+/* Control point dimension of a type: 3 or 4 for N_V3D / N_V3DR, 2 or 3
+ * for N_P2D / N_P2DR; 0 for the types the 70G's NURBS did not take.
+ * The entry points check their arrays with it, the handlers their data. */
+static inline int igl_nurbs_type_dim(long type, int parametric)
+{
+    if (parametric)
+        return type == N_P2D ? 2 : type == N_P2DR ? 3 : 0;
+    return type == N_V3D ? 3 : type == N_V3DR ? 4 : 0;
+}
+
 #endif

@@ -213,6 +213,42 @@ static double second_difference(struct igl_window *w, const double *ctl,
     return worst;
 }
 
+/* ---- trimming loops ----------------------------------------------------- */
+
+int igl_nurbs_loop_add(struct igl_trim_loop *loop, double s, double t)
+{
+    double *st = igl_grow(loop->st, &loop->cap, 2 * (size_t)(loop->n + 1),
+                          sizeof *st);
+    if (!st)
+        return -1;
+    loop->st = st;
+    loop->st[2 * loop->n] = s;
+    loop->st[2 * loop->n + 1] = t;
+    loop->n++;
+    return 0;
+}
+
+int igl_nurbs_trim_add(struct igl_context *c, struct igl_nurbs *n,
+                       const char *call, double s, double t)
+{
+    struct igl_trim_loop *loop = &n->building;
+    /* Pieces join end to end: a piece may repeat the last point. */
+    if (loop->n > 0 && loop->st[2 * loop->n - 2] == s &&
+        loop->st[2 * loop->n - 1] == t)
+        return 0;
+    if (n->trim_points >= IGL_NURBS_MAX_TRIM_POINTS) {
+        igl_warn(c, call, "more than %d trimming points in one surface; "
+                 "the rest are dropped", IGL_NURBS_MAX_TRIM_POINTS);
+        return -1;
+    }
+    if (igl_nurbs_loop_add(loop, s, t) < 0) {
+        igl_warn(c, call, "out of memory (rest of the trim ignored)");
+        return -1;
+    }
+    n->trim_points++;
+    return 0;
+}
+
 /* ---- emitting ------------------------------------------------------------ */
 
 static void emit_vertex(struct igl_context *c, const struct igl_nurbs *n,

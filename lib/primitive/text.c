@@ -24,7 +24,6 @@
 #include "fragment.h"
 #include "frame.h"
 #include "matrix.h"
-#include "ops.h"
 #include "pixel.h"
 #include "primitive.h"
 #include "raster.h"
@@ -134,69 +133,6 @@ void igl_text_charstr(struct igl_context *c, const float *codes, long n)
     }
 }
 
-/* ---- queries ----------------------------------------------------------- */
-
-static const struct igl_font *query_font(const char *call)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, call);
-    return w ? igl_font_current(c, &w->st) : igl_font_find(c, 0);
-}
-
-static Screencoord to_screencoord(long v)
-{
-    return (Screencoord)(v < -32768 ? -32768 : v > 32767 ? 32767 : v);
-}
-
-void getcpos(Screencoord *ix, Screencoord *iy)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getcpos");
-    if (ix) *ix = w ? to_screencoord(w->st.charpos.x) : 0;
-    if (iy) *iy = w ? to_screencoord(w->st.charpos.y) : 0;
-}
-
-long getfont(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getfont");
-    return w ? w->st.font : 0;
-}
-
-long getheight(void)
-{
-    const struct igl_font *f = query_font("getheight");
-    return f ? f->height : 0;
-}
-
-long getdescender(void)
-{
-    const struct igl_font *f = query_font("getdescender");
-    return f ? f->descender : 0;
-}
-
-/* getfonttype (SGI's libgl): how the current font was defined,
- * FT_RASTER (defrasterfont, and font 0) or FT_LFONT (deflfont). */
-long getfonttype(void)
-{
-    const struct igl_font *f = query_font("getfonttype");
-    return f && f->lfont ? FT_LFONT : FT_RASTER;
-}
-
-void getfontencoding(char *enc)
-{
-    const struct igl_font *f = query_font("getfontencoding");
-    /* Font 0 holds the ASCII characters of misc-fixed: XLFD's name for
-     * ASCII.  User fonts have no encoding (the AIX page). */
-    static const char ascii[] = "ISO646.1991-IRV";
-    if (!enc) {
-        igl_warn(igl_context(), "getfontencoding", "NULL buffer (ignored)");
-        return;
-    }
-    if (f && f->number == 0)
-        memcpy(enc, ascii, sizeof ascii);
-    else
-        enc[0] = '\0';
-}
-
 /* ---- strings ----------------------------------------------------------- */
 
 /* The character codes of a string of the given type (lcharstr(3G)):
@@ -204,8 +140,8 @@ void getfontencoding(char *enc)
  * (held in unsigned long, as pixel arrays are), up to a zero character.
  * Returns the count and a malloc'd array in *out, or -1 after a
  * warning. */
-static long decode(struct igl_context *c, const char *call, long type,
-                   const void *str, unsigned long **out)
+long igl_text_decode(struct igl_context *c, const char *call, long type,
+                     const void *str, unsigned long **out)
 {
     const unsigned char *b = str;
     const unsigned short *s16 = str;
@@ -247,62 +183,3 @@ static long decode(struct igl_context *c, const char *call, long type,
     return n;
 }
 
-static void submit_string(long type, const void *str, const char *call)
-{
-    struct igl_context *c = igl_context();
-    unsigned long *codes;
-    long n = decode(c, call, type, str, &codes);
-    float *packed;
-    struct igl_op op = { .code = IGL_OP_CHARSTR };
-    if (n <= 0) {
-        free(codes);
-        return;
-    }
-    if (!(packed = malloc((size_t)n * 2 * sizeof *packed))) {
-        igl_warn(c, call, "out of memory for the string (ignored)");
-        free(codes);
-        return;
-    }
-    for (long i = 0; i < n; i++) {
-        packed[2 * i] = (float)(codes[i] >> 16);
-        packed[2 * i + 1] = (float)(codes[i] & 0xffff);
-    }
-    op.data = packed;
-    op.ndata = 2 * n;
-    igl_submit(c, &op);
-    free(packed);
-    free(codes);
-}
-
-void charstr(String str) { submit_string(STR_B, str, "charstr"); }
-void lcharstr(long type, Lstring str) { submit_string(type, str, "lcharstr"); }
-
-static long string_width(long type, const void *str, const char *call)
-{
-    const struct igl_font *f = query_font(call);
-    unsigned long *codes;
-    long n = decode(igl_context(), call, type, str, &codes), width = 0;
-    for (long i = 0; f && i < n; i++) {
-        const struct igl_glyph *g = igl_font_glyph(f, codes[i]);
-        /* strwidth(3G): undefined characters have zero width. */
-        if (g)
-            width += g->xmove;
-    }
-    free(codes);
-    return width;
-}
-
-long strwidth(String str) { return string_width(STR_B, str, "strwidth"); }
-long lstrwidth(long type, Lstring str)
-{
-    return string_width(type, str, "lstrwidth");
-}
-
-/* ---- font (cmov's six forms are api.c's COORD_FORMS) --------------------- */
-
-void font(short fntnum)
-{
-    struct igl_op op = { .code = IGL_OP_FONT, .nargs = 1 };
-    op.a[0].i = fntnum;
-    igl_submit(igl_context(), &op);
-}

@@ -16,4 +16,10 @@ void igl_text_cmov(struct igl_context *c, float x, float y, float z);
 void igl_text_charstr(struct igl_context *c, const float *codes, long n);
 void igl_text_font(struct igl_context *c, long n);
 
+/* The character codes of a string of the given type (lcharstr(3G)):
+ * the count and a malloc'd array in *out, or -1 after a warning naming
+ * call.  charstr, lcharstr and strwidth read their strings with it. */
+long igl_text_decode(struct igl_context *c, const char *call, long type,
+                     const void *str, unsigned long **out);
+
 #endif
