@@ -2,8 +2,8 @@
 /*
  * api_shapes.c - the entry points of the drawing stages beside the
  * primitive stage: arcs, screen boxes, splf and bbox2 (arc.c), cubic
- * curves and patches (curve.c), NURBS (nurbs.c) and raster text
- * (text.c).  The recorded ones only check and convert their arguments
+ * curves and patches (curve.c), NURBS (nurbs.c), raster text (text.c)
+ * and the font definers (font.c).  The recorded ones only check and convert their arguments
  * and pack the op (api_int.h), as api.c's do; the queries read the
  * stage's state through its header.  The stage files keep the handlers
  * ops.def names.
@@ -398,7 +398,7 @@ void getnurbsproperty(long property, float *value)
                  property);
 }
 
-/* ==== raster text (text.c) =============================================== */
+/* ==== raster text and fonts (text.c, font.c) ============================= */
 
 static const struct igl_font *query_font(const char *call)
 {
@@ -518,4 +518,16 @@ void font(short fntnum)
     struct igl_op op = { .code = IGL_OP_FONT, .nargs = 1 };
     op.a[0].i = fntnum;
     submit(&op);
+}
+
+void defrasterfont(short n, short ht, short nc, const Fontchar chars[],
+                   short nr, const unsigned short raster[])
+{
+    igl_font_defrasterfont(igl_context(), n, ht, nc, chars, nr, raster);
+}
+
+void deflfont(short n, short nc, const Lfontchar chars[], long nr,
+              const unsigned short raster[])
+{
+    igl_font_deflfont(igl_context(), n, nc, chars, nr, raster);
 }

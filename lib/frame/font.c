@@ -197,29 +197,29 @@ static int check_definition(struct igl_context *c, const char *call, long n,
     return 1;
 }
 
-void defrasterfont(short n, short ht, short nc, const Fontchar chars[],
-                   short nr, const unsigned short raster[])
+void igl_font_defrasterfont(struct igl_context *c, long n, long ht, long nc,
+                            const Fontchar chars[], long nr,
+                            const unsigned short raster[])
 {
-    struct igl_context *c = igl_context();
     struct igl_glyph *g;
     long ng;
     if (!check_definition(c, "defrasterfont", n, nc, chars, nr, raster))
         return;
     if (ht < 0) {
-        igl_warn(c, "defrasterfont", "negative height %d (ignored)", ht);
+        igl_warn(c, "defrasterfont", "negative height %ld (ignored)", ht);
         return;
     }
     if (!(g = from_fontchars(chars, nc, &ng))) {
         igl_warn(c, "defrasterfont", "out of memory for the font (ignored)");
         return;
     }
-    install(c, "defrasterfont", n, ht, g, ng, raster, nr);
+    install(c, "defrasterfont", n, (int)ht, g, ng, raster, nr);
 }
 
-void deflfont(short n, short nc, const Lfontchar chars[], long nr,
-              const unsigned short raster[])
+void igl_font_deflfont(struct igl_context *c, long n, long nc,
+                       const Lfontchar chars[], long nr,
+                       const unsigned short raster[])
 {
-    struct igl_context *c = igl_context();
     struct igl_glyph *g;
     if (!check_definition(c, "deflfont", n, nc, chars, nr, raster))
         return;

@@ -33,6 +33,16 @@ const struct igl_font *igl_font_current(struct igl_context *c,
 const struct igl_glyph *igl_font_glyph(const struct igl_font *f,
                                        unsigned long code);
 
+/* defrasterfont(3G) and deflfont (the 4D's long form) for the
+ * entry points: define font n, or delete it when nc is 0, after checking
+ * the arrays (one warning and nothing changed when they are wrong). */
+void igl_font_defrasterfont(struct igl_context *c, long n, long ht, long nc,
+                            const Fontchar chars[], long nr,
+                            const unsigned short raster[]);
+void igl_font_deflfont(struct igl_context *c, long n, long nc,
+                       const Lfontchar chars[], long nr,
+                       const unsigned short raster[]);
+
 /* Words of raster one row of a w-pixel-wide glyph takes. */
 static inline long igl_glyph_row_words(int w)
 {

@@ -18,7 +18,6 @@
 
 #include <stdlib.h>
 
-#include "color.h"
 #include "fragment.h"
 #include "frame.h"
 #include "bands.h"
@@ -226,25 +225,6 @@ void drawmode(long mode)
  * drawmode(PUPDRAW) and drawmode(NORMALDRAW) are the same switch. */
 void pupmode(void) { drawmode(PUPDRAW); }
 void endpupmode(void) { drawmode(NORMALDRAW); }
-/* pupcolor(3G) (GL2): the colour drawing into the pop-up planes uses,
- * 1 to 3 (PUP_COLOR, PUP_BLACK, PUP_WHITE).  That is PUPDRAW's own
- * colour (drawmode keeps one per mode), set without leaving the current
- * mode.  Immediate only, as the page says: never recorded. */
-void pupcolor(long c)
-{
-    struct igl_context *ctx = igl_context();
-    struct igl_window *w = igl_window_for(ctx, "pupcolor");
-    long mode;
-    if (!w)
-        return;
-    mode = w->st.drawmode;
-    if (mode != PUPDRAW)
-        drawmode(PUPDRAW);
-    igl_color_index(ctx, c);
-    if (mode != PUPDRAW)
-        drawmode(mode);
-}
-
 long getdrawmode(void)
 {
     struct igl_window *w = igl_window_for(igl_context(), "getdrawmode");

@@ -577,34 +577,3 @@ void gl_sincos(Angle angle, float *sine, float *cosine)
     if (cosine)
         *cosine = (float)cos(a);
 }
-
-/* out = m^-1; a singular m leaves out as it was, with a warning. */
-static void invert_into(const char *call, const Matrix m, Matrix out)
-{
-    double inv[4][4];
-    if (!m || !out) {
-        igl_warn(igl_context(), call, "NULL matrix (ignored)");
-        return;
-    }
-    if (igl_mat4_invert(inv, m) < 0) {
-        igl_warn(igl_context(), call, "the matrix is singular (result "
-                 "left unchanged)");
-        return;
-    }
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++)
-            out[i][j] = (float)inv[i][j];
-}
-
-/* The GL2 order: source first, result second. */
-void gl_invertmat(const Matrix m, Matrix out)
-{
-    invert_into("gl_invertmat", m, out);
-}
-
-/* The 4D order: result first, source second (SGI's demos switch between
- * the two with #ifdef IRIS_4D). */
-void gl_invert4d(Matrix out, const Matrix m)
-{
-    invert_into("gl_invert4d", m, out);
-}

@@ -113,17 +113,6 @@ void igl_state_lsetdepth(struct igl_context *c, long near, long far)
     st->zfar = clamp_depth(far);
 }
 
-/* lgetdepth (SGI's libgl, the long form of getdepth): the z range
- * lsetdepth set, as lsetdepth took it. */
-void (lgetdepth)(long *near, long *far)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "lgetdepth");
-    if (near)
-        *near = w ? w->st.znear : 0;
-    if (far)
-        *far = w ? w->st.zfar : 0;
-}
-
 void igl_state_backface(struct igl_context *c, long on)
 {
     struct igl_state *st = state_for(c, "backface");
@@ -194,36 +183,4 @@ void igl_state_nmode(struct igl_context *c, long mode)
      * NNORMALIZE draw alike; the mode is kept for completeness. */
     if (st)
         st->normalize_mode = mode == NNORMALIZE;
-}
-
-/* ---- getdepth and zbsize ---------------------------------------------- */
-
-/* getdepth(3G), GL2: "returns the near and far parameters of setdepth".
- * setdepth's 16-bit values are kept scaled to the 24-bit range (times
- * 256), so they come back divided by 256, rounded down (a range set with
- * lsetdepth reads as the setdepth range holding it). */
-static Screencoord setdepth_units(long z)
-{
-    return (Screencoord)(z >= 0 ? z / 256 : -((-z + 255) / 256));
-}
-
-void getdepth(Screencoord *near, Screencoord *far)
-{
-    struct igl_context *c = igl_context();
-    struct igl_state *st = state_for(c, "getdepth");
-    if (near)
-        *near = st ? setdepth_units(st->znear) : 0;
-    if (far)
-        *far = st ? setdepth_units(st->zfar) : 0;
-}
-
-/* zbsize(3G) (IRIS-4D): the z-buffer planes of the next gconfig.  The
- * 70G's z-buffer is 24 bits deep and nothing else: 24 is accepted, any
- * other size warns and the z-buffer stays 24 bits (getgdesc, getgconfig
- * keep saying 24). */
-void zbsize(long planes)
-{
-    if (planes != 24)
-        igl_warn(igl_context(), "zbsize", "the IRIS-4D/70G z-buffer has 24 "
-                 "bits, not %ld (kept 24)", planes);
 }
