@@ -16,8 +16,10 @@
 
 #include "clip.h"
 #include "base.h"
+#include "cmap.h"
 #include "input.h"
 #include "irisgl.h"
+#include "light_state.h"
 #include "menu.h"
 #include "raster.h"
 
@@ -29,59 +31,11 @@
  * is a short, so nothing beyond it can be addressed anyway. */
 #define IGL_MAX_WINDOW_SIZE 32767
 
-#define IGL_COLORMAP_SIZE 4096
-/* Bitplanes of a colour-map window (getplanes; 4096 map entries). */
-#define IGL_CMAP_PLANES 12
-
-/* The system planes beside the normal colour planes, each a colour-map
- * plane of its own (drawmode(3G)): overlay, underlay, pop-up, cursor. */
-enum igl_plane_kind { IGL_PLANE_OVER, IGL_PLANE_UNDER, IGL_PLANE_PUP,
-                      IGL_PLANE_CURSOR, IGL_PLANE_KINDS };
-#define IGL_PLANE_MAP_SIZE 16           /* up to 4 planes per kind */
-
 
 typedef float igl_mat4[4][4];
 
 /* clipplane(3G): the IRIS-4D's user clip planes, 0..5. */
 #define IGL_USER_CLIP_PLANES 6
-
-/* ---- lighting definitions (lmdef tables) -------------------------- */
-
-struct igl_material {
-    float emission[3];
-    float ambient[3];
-    float diffuse[3];
-    float specular[3];
-    float shininess;
-    float alpha;
-    float colorindexes[3];
-};
-
-struct igl_light {
-    float lcolor[3];
-    float ambient[3];
-    float position[4];          /* as given; w == 0 is a directional light */
-    float spotdirection[3];
-    float spot_exponent;
-    float spot_cutoff;          /* degrees; 180 means no spot */
-};
-
-struct igl_lmodel {
-    float ambient[3];
-    int localviewer;
-    float attenuation[2];       /* constant, linear */
-    float attenuation2;         /* quadratic */
-    int twoside;
-};
-
-/* A table of definitions indexed by the user's index; index 0 is the
- * predefined null definition and cannot be changed. */
-struct igl_deftable {
-    void *defs;                 /* array of elem_size entries */
-    unsigned char *defined;
-    long count;
-    size_t elem_size;
-};
 
 /* ---- the drawing state of one window ------------------------------- */
 
@@ -136,45 +90,6 @@ struct igl_assembly {
     int normal_since_vertex;    /* a normal came after the last vertex */
     long pending_from;          /* vertices before this one are all lit */
     struct igl_vertex line_first, line_prev;
-};
-
-/* The lighting equation's per-light terms with the material folded in,
- * rebuilt whenever a definition, a binding or the material changes. */
-struct igl_light_term {
-    int local;                  /* w != 0: position, attenuation, spot */
-    float position[3];          /* eye space (local lights) */
-    float direction[3];         /* unit vector towards an infinite light */
-    float halfway[3];           /* infinite light, infinite viewer */
-    float ambient[3];           /* Cla * Cma */
-    float diffuse[3];           /* Cl * Cmd */
-    float specular[3];          /* Cl * Cms */
-    float spot_direction[3];    /* unit, eye space */
-    float spot_cos_cutoff;      /* -1 when the light is no spotlight */
-    float spot_exponent;
-};
-
-struct igl_light_setup {
-    int valid;
-    float base[3];              /* Cme + Csa * Cma */
-    float shininess;
-    float alpha;
-    int localviewer;
-    int needs_eye;              /* a local light or viewer reads eye points */
-    int twoside;                /* the bound lighting model's TWOSIDE */
-    float attenuation[3];       /* constant, linear, quadratic */
-    int nterms;
-    struct igl_light_term term[MAXLIGHTS];
-};
-
-struct igl_lighting {
-    struct igl_light_setup front_setup, back_setup;
-    int material, backmaterial, lmodel;
-    int light[MAXLIGHTS];               /* bound definition, 0 = off */
-    float light_eye_position[MAXLIGHTS][4];
-    float light_eye_spot[MAXLIGHTS][3];
-    struct igl_material front;          /* in-use copies (lmcolor edits) */
-    struct igl_material back;
-    int lmcolor_mode;
 };
 
 enum igl_last_attribute { IGL_LAST_NORMAL, IGL_LAST_COLOR };
@@ -350,30 +265,6 @@ struct igl_constraints {
     long fudge[2];
 };
 
-/* ---- raster fonts (font.c) ------------------------------------------- */
-
-/* One character of a font: where its bitmap starts in the font's raster
- * (16-bit words, rows bottom to top, (w + 15) / 16 words a row, bits
- * left-justified), its box relative to the character position, and how
- * far it moves the position. */
-struct igl_glyph {
-    unsigned long code;
-    unsigned long offset;
-    int w, h, xoff, yoff;
-    int xmove, ymove;
-};
-
-struct igl_font {
-    int number;
-    int height;                 /* defrasterfont's ht: getheight */
-    int descender;              /* deepest glyph below the baseline */
-    struct igl_glyph *glyphs;   /* sorted by code */
-    long nglyphs;
-    unsigned short *raster;
-    long nraster;
-    int lfont;                  /* defined by deflfont: getfonttype */
-};
-
 /* ---- display lists --------------------------------------------------- */
 
 /* One recorded call (object.c). */
@@ -389,13 +280,9 @@ struct igl_object {
     int calling;                /* being replayed by callobj */
 };
 
-/* A basis matrix from defbasis. */
-struct igl_basis {
-    long id;
-    float m[4][4];
-};
-
 struct igl_select;
+struct igl_fonts;
+struct igl_curve_bases;
 struct igl_nurbs;
 
 /* ---- the context --------------------------------------------------- */
@@ -423,19 +310,16 @@ struct igl_context {
     long next_gid;
     struct igl_window *cur;
 
-    struct igl_deftable materials, lights, lmodels;
-    struct igl_font *fonts;             /* defined fonts; font 0 first */
-    long nfonts;
-    size_t fonts_cap;
-    short colormap[IGL_COLORMAP_SIZE][3];
+    /* ---- drawing-state stages: the lmdef tables (light_state.h), the
+     * fonts (font.h), the colour map (cmap.h), the defbasis matrices
+     * (curve.h) and the NURBS being defined (nurbs_int.h) ---- */
+    struct igl_lmdefs lmdefs;
+    struct igl_fonts *fonts;            /* NULL until a font is looked up */
+    struct igl_cmap cmap;
+    struct igl_curve_bases *bases;      /* NULL until defbasis */
+    struct igl_nurbs *nurbs;            /* NULL until a NURBS call */
 
-    /* colour-map tools (cmap.c), line style and pattern tables
-     * (fragment.c) */
-    int multimap;                       /* in effect: 16 maps of 256 */
-    int current_map;                    /* setmap */
-    short plane_map[IGL_PLANE_KINDS][IGL_PLANE_MAP_SIZE][3];
-    unsigned char gamma[3][256];        /* gammaramp, applied on output */
-    int gamma_set;                      /* not the identity */
+    /* line style and pattern tables (fragment.c) */
     struct igl_linestyle_def {          /* deflinestyle table */
         unsigned short bits;
         int defined;
@@ -500,11 +384,6 @@ struct igl_context {
     short pick_size[2];                 /* picksize; 0 = the default */
     int bbox_culled;                    /* bbox2 ended the object's replay */
     Tag next_gentag;
-    /* curves and NURBS (curve.c, nurbs.c) */
-    struct igl_basis *bases;
-    long nbases;
-    size_t bases_cap;
-    struct igl_nurbs *nurbs;
 
     /* storage reused by the pipeline (no per-polygon malloc) */
     void *scratch[4];

@@ -20,6 +20,8 @@
  */
 #include "cmap.h"
 
+#include "context.h"
+
 /* ---- the map the login session loaded ------------------------------------ */
 
 /* The C library's rand() of the period (the portable generator the C
@@ -179,6 +181,6 @@ void igl_cmap_gamma_init(struct igl_context *c)
 {
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < 256; i++)
-            c->gamma[k][i] = (unsigned char)i;
-    c->gamma_set = 0;
+            c->cmap.gamma[k][i] = (unsigned char)i;
+    c->cmap.gamma_set = 0;
 }

@@ -6,6 +6,7 @@
  * handlers the display-list replay calls and the map's start-up state.
  */
 #include "cmap.h"
+#include "context.h"
 #include "planes.h"
 
 /* ---- depth cueing ------------------------------------------------------ */
@@ -52,13 +53,13 @@ void onemap(void) { map_mode("onemap", 0); }
 Boolean getcmmode(void)
 {
     /* getcmmode(3G): TRUE in onemap mode, FALSE in multimap mode. */
-    return !igl_context()->multimap;
+    return !igl_context()->cmap.multimap;
 }
 
 void setmap(short mapnum)
 {
     struct igl_context *c = igl_context();
-    if (!c->multimap) {
+    if (!c->cmap.multimap) {
         igl_warn(c, "setmap", "only in multimap mode (ignored)");
         return;
     }
@@ -66,13 +67,13 @@ void setmap(short mapnum)
         igl_warn(c, "setmap", "map %d is outside 0..15 (ignored)", mapnum);
         return;
     }
-    c->current_map = mapnum;
+    c->cmap.current_map = mapnum;
 }
 
 long getmap(void)
 {
     struct igl_context *c = igl_context();
-    return c->multimap ? c->current_map : 0;
+    return c->cmap.multimap ? c->cmap.current_map : 0;
 }
 
 /* ---- changes over time: no retraces headless ------------------------------ */
@@ -80,7 +81,7 @@ long getmap(void)
 void cyclemap(short duration, short map, short nextmap)
 {
     struct igl_context *c = igl_context();
-    if (!c->multimap || map < 0 || map > 15 || nextmap < 0 || nextmap > 15) {
+    if (!c->cmap.multimap || map < 0 || map > 15 || nextmap < 0 || nextmap > 15) {
         igl_warn(c, "cyclemap", "needs multimap mode and maps 0..15 (ignored)");
         return;
     }
@@ -111,8 +112,8 @@ void gammaramp(const short red[256], const short green[256],
     for (int k = 0; k < 3; k++)
         for (int i = 0; i < 256; i++) {
             short v = ramp[k][i];
-            c->gamma[k][i] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : v);
-            identity &= c->gamma[k][i] == i;
+            c->cmap.gamma[k][i] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : v);
+            identity &= c->cmap.gamma[k][i] == i;
         }
-    c->gamma_set = !identity;
+    c->cmap.gamma_set = !identity;
 }

@@ -16,9 +16,10 @@
 
 static struct igl_font *find_slot(struct igl_context *c, long n)
 {
-    for (long i = 0; i < c->nfonts; i++)
-        if (c->fonts[i].number == n)
-            return &c->fonts[i];
+    struct igl_fonts *t = c->fonts;
+    for (long i = 0; t && i < t->n; i++)
+        if (t->list[i].number == n)
+            return &t->list[i];
     return NULL;
 }
 
@@ -94,15 +95,18 @@ static void install(struct igl_context *c, const char *call, long n,
         *old = f;
         return;
     }
-    struct igl_font *fonts = igl_grow(c->fonts, &c->fonts_cap, (size_t)c->nfonts + 1,
-                     sizeof *fonts);
-    if (!fonts) {
+    if (!c->fonts)
+        c->fonts = calloc(1, sizeof *c->fonts);
+    struct igl_fonts *t = c->fonts;
+    struct igl_font *list = t ? igl_grow(t->list, &t->cap, (size_t)t->n + 1,
+                                         sizeof *list) : NULL;
+    if (!list) {
         igl_warn(c, call, "out of memory for the font (ignored)");
         release(&f);
         return;
     }
-    c->fonts = fonts;
-    c->fonts[c->nfonts++] = f;
+    t->list = list;
+    t->list[t->n++] = f;
 }
 
 /* Fontchar array to glyphs; an all-zero entry is no character. */
@@ -190,7 +194,7 @@ static int check_definition(struct igl_context *c, const char *call, long n,
     if (nc == 0) {
         if ((old = find_slot(c, n)) != NULL) {
             release(old);
-            *old = c->fonts[--c->nfonts];
+            *old = c->fonts->list[--c->fonts->n];
         }
         return 0;
     }

@@ -10,6 +10,36 @@
 
 #include "context.h"
 
+/* One character of a font: where its bitmap starts in the font's raster
+ * (16-bit words, rows bottom to top, (w + 15) / 16 words a row, bits
+ * left-justified), its box relative to the character position, and how
+ * far it moves the position. */
+struct igl_glyph {
+    unsigned long code;
+    unsigned long offset;
+    int w, h, xoff, yoff;
+    int xmove, ymove;
+};
+
+struct igl_font {
+    int number;
+    int height;                 /* defrasterfont's ht: getheight */
+    int descender;              /* deepest glyph below the baseline */
+    struct igl_glyph *glyphs;   /* sorted by code */
+    long nglyphs;
+    unsigned short *raster;
+    long nraster;
+    int lfont;                  /* defined by deflfont: getfonttype */
+};
+
+/* The fonts defined in the process, font 0 first once it is looked up
+ * (the context's fonts, allocated by font.c on first use). */
+struct igl_fonts {
+    struct igl_font *list;
+    long n;
+    size_t cap;
+};
+
 /* A font in defrasterfont's own terms (lib/frame/font_fixed.c is one). */
 struct igl_font_source {
     int height;

@@ -53,7 +53,7 @@ int igl_planes_count(const struct igl_context *c, const struct igl_window *w,
     default:
         if (w->config.rgb)
             return 24;
-        return c->multimap ? 8 : IGL_CMAP_PLANES;
+        return c->cmap.multimap ? 8 : IGL_CMAP_PLANES;
     }
 }
 
@@ -76,7 +76,7 @@ void igl_planes_map_init(struct igl_context *c)
     for (int k = 0; k < IGL_PLANE_KINDS; k++)
         for (int i = 0; i < IGL_PLANE_MAP_SIZE; i++)
             for (int j = 0; j < 3; j++)
-                c->plane_map[k][i][j] =
+                c->cmap.plane_map[k][i][j] =
                     k == IGL_PLANE_PUP ? (i < 4 ? pup[i][j] : 0)
                                        : (short)(i < 8 && ((i >> j) & 1) ? 255
                                                                          : 0);
@@ -86,8 +86,8 @@ void igl_planes_map_init(struct igl_context *c)
  * entry v % 256 of the map setmap chose. */
 static size_t normal_slot(const struct igl_context *c, uint32_t v)
 {
-    if (c->multimap)
-        return (size_t)(c->current_map & 15) * 256 + (v & 255);
+    if (c->cmap.multimap)
+        return (size_t)(c->cmap.current_map & 15) * 256 + (v & 255);
     return v & (IGL_COLORMAP_SIZE - 1);
 }
 
@@ -96,8 +96,8 @@ short *igl_planes_map_entry(struct igl_context *c, const struct igl_window *w,
 {
     int kind = w ? igl_planes_kind(w->st.drawmode) : -1;
     if (kind >= 0)
-        return c->plane_map[kind][index & (IGL_PLANE_MAP_SIZE - 1)];
-    return c->colormap[normal_slot(c, (uint32_t)index)];
+        return c->cmap.plane_map[kind][index & (IGL_PLANE_MAP_SIZE - 1)];
+    return c->cmap.map[normal_slot(c, (uint32_t)index)];
 }
 
 static uint32_t pack_entry(const short rgb[3])
@@ -108,9 +108,9 @@ static uint32_t pack_entry(const short rgb[3])
 
 static uint32_t gamma_applied(const struct igl_context *c, uint32_t v)
 {
-    return (uint32_t)c->gamma[0][v & 0xff] |
-           (uint32_t)c->gamma[1][(v >> 8) & 0xff] << 8 |
-           (uint32_t)c->gamma[2][(v >> 16) & 0xff] << 16 | (v & 0xff000000u);
+    return (uint32_t)c->cmap.gamma[0][v & 0xff] |
+           (uint32_t)c->cmap.gamma[1][(v >> 8) & 0xff] << 8 |
+           (uint32_t)c->cmap.gamma[2][(v >> 16) & 0xff] << 16 | (v & 0xff000000u);
 }
 
 /* A system plane's index at pixel i, 0 when the plane was never drawn. */
@@ -130,21 +130,21 @@ uint32_t igl_frame_rgba(const struct igl_context *c,
     int shown = 0;
     for (int k = 0; k < 3 && !shown; k++) {
         if ((p = plane_at(w, over[k], i)) != 0) {
-            v = pack_entry(c->plane_map[over[k]][p]);
+            v = pack_entry(c->cmap.plane_map[over[k]][p]);
             shown = 1;
         }
     }
     if (!shown && buf[i] == 0 && (p = plane_at(w, IGL_PLANE_UNDER, i)) != 0)
-        v = pack_entry(c->plane_map[IGL_PLANE_UNDER][p]);
+        v = pack_entry(c->cmap.plane_map[IGL_PLANE_UNDER][p]);
     else if (!shown && !w->config.rgb)
-        v = pack_entry(c->colormap[normal_slot(c, buf[i])]);
-    return c->gamma_set ? gamma_applied(c, v) : v;
+        v = pack_entry(c->cmap.map[normal_slot(c, buf[i])]);
+    return c->cmap.gamma_set ? gamma_applied(c, v) : v;
 }
 
 int igl_frame_needs_resolve(const struct igl_context *c,
                             const struct igl_window *w)
 {
-    if (!w->config.rgb || c->gamma_set)
+    if (!w->config.rgb || c->cmap.gamma_set)
         return 1;
     for (int k = 0; k < IGL_PLANE_KINDS; k++)
         if (w->fb.plane[k])
@@ -179,9 +179,9 @@ void igl_planes_gconfig(struct igl_context *c, struct igl_window *w)
         free(w->fb.plane[IGL_PLANE_UNDER]);
         w->fb.plane[IGL_PLANE_UNDER] = NULL;
     }
-    if (c->multimap != w->config.multimap)
-        c->current_map = 0;
-    c->multimap = w->config.multimap;
+    if (c->cmap.multimap != w->config.multimap)
+        c->cmap.current_map = 0;
+    c->cmap.multimap = w->config.multimap;
     igl_fragment_gconfig(&w->st);
 }
 

@@ -380,7 +380,7 @@ static void show_shown(struct igl_context *c, struct igl_window *w,
         return;
     w->shown->stale = 0;
     w->shown->cursor_changes = c->cursors.changes;
-    memcpy(w->shown->cursor_map, c->plane_map[IGL_PLANE_CURSOR],
+    memcpy(w->shown->cursor_map, c->cmap.plane_map[IGL_PLANE_CURSOR],
            sizeof w->shown->cursor_map);
     if (!(surf = SDL_GetWindowSurface(w->shown->win))) {
         lose_display(c, "cannot draw into a window");
@@ -545,7 +545,7 @@ static int cursor_changed(const struct igl_context *c,
                           const struct igl_shown *s)
 {
     return s->cursor_changes != c->cursors.changes ||
-           memcmp(s->cursor_map, c->plane_map[IGL_PLANE_CURSOR],
+           memcmp(s->cursor_map, c->cmap.plane_map[IGL_PLANE_CURSOR],
                   sizeof s->cursor_map) != 0;
 }
 

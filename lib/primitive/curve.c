@@ -26,9 +26,10 @@
 static const struct igl_basis *find_basis(const struct igl_context *c,
                                           long id)
 {
-    for (long i = 0; i < c->nbases; i++)
-        if (c->bases[i].id == id)
-            return &c->bases[i];
+    const struct igl_curve_bases *t = c->bases;
+    for (long i = 0; t && i < t->n; i++)
+        if (t->list[i].id == id)
+            return &t->list[i];
     return NULL;
 }
 
@@ -81,14 +82,17 @@ void igl_curve_defbasis(struct igl_context *c, long id, const float *m16,
         }
     b = (struct igl_basis *)find_basis(c, id);
     if (!b) {
-        b = igl_grow(c->bases, &c->bases_cap, (size_t)c->nbases + 1,
-                     sizeof *b);
+        struct igl_curve_bases *t = c->bases;
+        if (!t)
+            t = c->bases = calloc(1, sizeof *t);
+        b = t ? igl_grow(t->list, &t->cap, (size_t)t->n + 1, sizeof *b)
+              : NULL;
         if (!b) {
             igl_warn(c, "defbasis", "out of memory (ignored)");
             return;
         }
-        c->bases = b;
-        b = &c->bases[c->nbases++];
+        t->list = b;
+        b = &t->list[t->n++];
         b->id = id;
     }
     memcpy(b->m, m16, sizeof b->m);

@@ -11,6 +11,20 @@
  * is clamped with a warning (bounds the work and memory of one call). */
 #define IGL_CURVE_MAX_PRECISION 1024
 
+/* A basis matrix from defbasis. */
+struct igl_basis {
+    long id;
+    float m[4][4];
+};
+
+/* The bases defbasis defined in the process (the context's bases,
+ * allocated by curve.c at the first defbasis). */
+struct igl_curve_bases {
+    struct igl_basis *list;
+    long n;
+    size_t cap;
+};
+
 /* ops (see ops.def) */
 void igl_curve_defbasis(struct igl_context *c, long id, const float *m16,
                         long n);

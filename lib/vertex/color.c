@@ -22,7 +22,7 @@ void igl_color_map_init(struct igl_context *c)
      * SGI's gl.h names them (BLACK RED GREEN YELLOW BLUE MAGENTA CYAN
      * WHITE), then makemap's grey scales, ordered maps and ramps for the
      * screen's colour-map planes. */
-    igl_cmap_login_map(c->colormap, IGL_COLORMAP_SIZE, IGL_CMAP_PLANES);
+    igl_cmap_login_map(c->cmap.map, IGL_COLORMAP_SIZE, IGL_CMAP_PLANES);
     igl_planes_map_init(c);
     igl_cmap_gamma_init(c);
 }
@@ -34,7 +34,7 @@ void igl_color_map_reset(struct igl_context *c)
      * map held. */
     for (int i = 0; i < 8; i++)
         for (int k = 0; k < 3; k++)
-            c->colormap[i][k] = (short)(((i >> k) & 1) * 255);
+            c->cmap.map[i][k] = (short)(((i >> k) & 1) * 255);
     igl_planes_map_init(c);
     igl_cmap_gamma_init(c);
 }
@@ -103,7 +103,7 @@ void igl_color_mapcolor(struct igl_context *c, long index, long r, long g,
     const struct igl_window *w = c->cur;
     int kind = w ? igl_planes_kind(w->st.drawmode) : -1;
     long size = kind >= 0 ? IGL_PLANE_MAP_SIZE
-                : c->multimap ? 256 : IGL_COLORMAP_SIZE;
+                : c->cmap.multimap ? 256 : IGL_COLORMAP_SIZE;
     short *e;
     if (index < 0 || index >= size) {
         igl_warn(c, "mapcolor", "index %ld is outside the colour map "

@@ -69,9 +69,9 @@ static void lmodel_defaults(struct igl_lmodel *m)
 static struct igl_deftable *table_for(struct igl_context *c, long deftype)
 {
     switch (deftype) {
-    case DEFMATERIAL: return &c->materials;
-    case DEFLIGHT: return &c->lights;
-    case DEFLMODEL: return &c->lmodels;
+    case DEFMATERIAL: return &c->lmdefs.materials;
+    case DEFLIGHT: return &c->lmdefs.lights;
+    case DEFLMODEL: return &c->lmdefs.lmodels;
     default: return NULL;
     }
 }
@@ -398,7 +398,7 @@ void igl_light_lmbind(struct igl_context *c, long target, long index)
     if (target == MATERIAL || target == BACKMATERIAL) {
         int k = bind_index(c, DEFMATERIAL, index, "material");
         struct igl_material m;
-        const struct igl_material *def = def_get(&c->materials, k);
+        const struct igl_material *def = def_get(&c->lmdefs.materials, k);
         if (def)
             m = *def;
         else
@@ -416,7 +416,7 @@ void igl_light_lmbind(struct igl_context *c, long target, long index)
         int k = bind_index(c, DEFLIGHT, index, "light");
         l->light[slot] = k;
         if (k)
-            place_light(&w->st, slot, def_get(&c->lights, k));
+            place_light(&w->st, slot, def_get(&c->lmdefs.lights, k));
     } else if (target == LMODEL) {
         l->lmodel = bind_index(c, DEFLMODEL, index, "lighting model");
     } else {
@@ -441,7 +441,7 @@ void igl_light_lmcolor(struct igl_context *c, long mode)
 
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st)
 {
-    const struct igl_lmodel *lm = def_get(&c->lmodels, st->light.lmodel);
+    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels, st->light.lmodel);
     return lm && lm->twoside;
 }
 
@@ -479,7 +479,7 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
                         const struct igl_material *mat,
                         struct igl_light_setup *s)
 {
-    const struct igl_lmodel *lm = def_get(&c->lmodels, st->light.lmodel);
+    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels, st->light.lmodel);
     struct igl_lmodel lmd;
     if (!lm) {
         lmodel_defaults(&lmd);
@@ -497,7 +497,7 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
     s->attenuation[2] = lm->attenuation2;
     s->nterms = 0;
     for (int slot = 0; slot < MAXLIGHTS; slot++) {
-        const struct igl_light *def = def_get(&c->lights,
+        const struct igl_light *def = def_get(&c->lmdefs.lights,
                                               st->light.light[slot]);
         struct igl_light_term *t = &s->term[s->nterms];
         const float *p = st->light.light_eye_position[slot];

@@ -7,6 +7,7 @@
 #define IGL_LIGHT_H
 
 #include "context.h"
+#include "light_state.h"
 
 /* ops (see ops.def) */
 void igl_light_lmdef(struct igl_context *c, long deftype, long index,

@@ -252,7 +252,7 @@ void igl_cursor_draw(const struct igl_context *c, uint32_t *rgba, int w,
     /* The cursor planes' colour map (drawmode(CURSORDRAW); mapcolor)
      * gives colours 1..3; RGBcursor's colour replaces colour 1. */
     for (int k = 1; k < 4; k++)
-        colour[k] = packed(c->plane_map[IGL_PLANE_CURSOR][k]);
+        colour[k] = packed(c->cmap.plane_map[IGL_PLANE_CURSOR][k]);
     if (cur->rgb_set)
         colour[1] = packed(cur->rgb);
     if (type == CCROSS) {

@@ -237,7 +237,7 @@ static void box(const struct canvas *cv, int x0, int y0, int w, int h,
 
 static uint32_t pup_colour(const struct igl_context *c, int index)
 {
-    const short *e = c->plane_map[IGL_PLANE_PUP][index];
+    const short *e = c->cmap.plane_map[IGL_PLANE_PUP][index];
     return 0xff000000u | (uint32_t)(e[2] & 0xff) << 16 |
            (uint32_t)(e[1] & 0xff) << 8 | (uint32_t)(e[0] & 0xff);
 }
