@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "color.h"
+#include "cmap.h"
 #include "output.h"
 
 static struct igl_context *the_context;
@@ -28,7 +28,7 @@ struct igl_context *igl_context(void)
         }
         the_context->next_gid = 1;
         the_context->monitor = HZ60;
-        igl_color_map_init(the_context);
+        igl_cmap_init(the_context);
         igl_cursor_init(&the_context->cursors);
         igl_pace_init(the_context);
         igl_output_init(the_context);

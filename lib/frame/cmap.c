@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * cmap.c - colour-map tools.
+ * cmap.c - the colour map (struct igl_cmap: its start-up contents,
+ * greset, the system planes' maps and gamma) and its tools.
  *
  * Depth cueing (depthcue(3G), lshaderange(3G), lRGBrange(3G)): each
  * vertex's window z is mapped linearly from [znear, zfar] onto
@@ -15,12 +16,13 @@
  *
  * The colour map a program finds at start is the one the login session
  * loaded: SGI's makemap (mextools) ran at login and most period programs
- * draw with its entries without calling mapcolor (igl_cmap_login_map).
+ * draw with its entries without calling mapcolor (login_map).
  * The immediate calls (setmap, gammaramp, ...) are in cmap_calls.c.
  */
 #include "cmap.h"
 
 #include "context.h"
+#include "planes.h"
 
 /* ---- the map the login session loaded ------------------------------------ */
 
@@ -59,7 +61,7 @@ static void set_entry(short (*map)[3], long entries, long i, int r, int g,
  *             i - 256 (255 c / 7, 255 b / 3);
  *   512..1023 red (200, 0, 0).
  * Entries makemap does not write (1024 up) are black. */
-void igl_cmap_login_map(short (*map)[3], long entries, int planes)
+static void login_map(short (*map)[3], long entries, int planes)
 {
     unsigned long seed = 1;
     for (long i = 0; i < entries; i++)
@@ -89,6 +91,41 @@ void igl_cmap_login_map(short (*map)[3], long entries, int planes)
                   255 * ((i >> 3) & 7) / 7, 255 * ((i >> 6) & 3) / 3);
     for (int i = 512; i < 1024; i++)
         set_entry(map, entries, i, 200, 0, 0);
+}
+
+/* ---- gamma ------------------------------------------------------------------ */
+
+static void gamma_init(struct igl_context *c)
+{
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < 256; i++)
+            c->cmap.gamma[k][i] = (unsigned char)i;
+    c->cmap.gamma_set = 0;
+}
+
+/* ---- start-up and greset ------------------------------------------------ */
+
+void igl_cmap_init(struct igl_context *c)
+{
+    /* The map the login session had loaded (login_map): entries 0..7 as
+     * SGI's gl.h names them (BLACK RED GREEN YELLOW BLUE MAGENTA CYAN
+     * WHITE), then makemap's grey scales, ordered maps and ramps for the
+     * screen's colour-map planes. */
+    login_map(c->cmap.map, IGL_COLORMAP_SIZE, IGL_CMAP_PLANES);
+    igl_planes_map_init(c);
+    gamma_init(c);
+}
+
+void igl_cmap_reset(struct igl_context *c)
+{
+    /* greset(3G) "defines certain entries in the color map": 0..7, the
+     * named colours; "all others ... undefined", so they keep what the
+     * map held. */
+    for (int i = 0; i < 8; i++)
+        for (int k = 0; k < 3; k++)
+            c->cmap.map[i][k] = (short)(((i >> k) & 1) * 255);
+    igl_planes_map_init(c);
+    gamma_init(c);
 }
 
 /* ---- depth cueing ------------------------------------------------------ */
@@ -173,14 +210,4 @@ void igl_cmap_state_init(struct igl_state *st)
         st->rgb_lo[k] = 0;
         st->rgb_hi[k] = 255;
     }
-}
-
-/* ---- gamma ------------------------------------------------------------------ */
-
-void igl_cmap_gamma_init(struct igl_context *c)
-{
-    for (int k = 0; k < 3; k++)
-        for (int i = 0; i < 256; i++)
-            c->cmap.gamma[k][i] = (unsigned char)i;
-    c->cmap.gamma_set = 0;
 }

@@ -54,11 +54,13 @@ void igl_cmap_cue(const struct igl_state *st, int index, double z,
  * (lshaderange(3G)'s default) and lRGBrange from black to white. */
 void igl_cmap_state_init(struct igl_state *st);
 
-/* Fills map (entries long) with the colour map SGI's makemap loaded at
- * login for a screen whose colour-map windows have planes bitplanes. */
-void igl_cmap_login_map(short (*map)[3], long entries, int planes);
+/* Loads the colour map a program finds at start (the one SGI's makemap
+ * loaded at login), the system planes' maps and the identity gamma. */
+void igl_cmap_init(struct igl_context *c);
 
-/* Resets the gamma ramp to the identity (greset). */
-void igl_cmap_gamma_init(struct igl_context *c);
+/* greset and ginit: entries 0..7 become black, red, green, yellow, blue,
+ * magenta, cyan, white again, the others keep their colours; the system
+ * planes' maps and the gamma ramp start again. */
+void igl_cmap_reset(struct igl_context *c);
 
 #endif

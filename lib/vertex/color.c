@@ -12,33 +12,8 @@
  */
 #include "color.h"
 
-#include "cmap.h"
 #include "light.h"
 #include "planes.h"
-
-void igl_color_map_init(struct igl_context *c)
-{
-    /* The map the login session had loaded (cmap.c): entries 0..7 as
-     * SGI's gl.h names them (BLACK RED GREEN YELLOW BLUE MAGENTA CYAN
-     * WHITE), then makemap's grey scales, ordered maps and ramps for the
-     * screen's colour-map planes. */
-    igl_cmap_login_map(c->cmap.map, IGL_COLORMAP_SIZE, IGL_CMAP_PLANES);
-    igl_planes_map_init(c);
-    igl_cmap_gamma_init(c);
-}
-
-void igl_color_map_reset(struct igl_context *c)
-{
-    /* greset(3G) "defines certain entries in the color map": 0..7, the
-     * named colours; "all others ... undefined", so they keep what the
-     * map held. */
-    for (int i = 0; i < 8; i++)
-        for (int k = 0; k < 3; k++)
-            c->cmap.map[i][k] = (short)(((i >> k) & 1) * 255);
-    igl_planes_map_init(c);
-    igl_cmap_gamma_init(c);
-}
-
 
 static void set_current(struct igl_state *st, const float rgba[4])
 {

@@ -821,7 +821,7 @@ static void begin(const char *call, int reset_colormap)
             return;
     }
     if (reset_colormap)
-        igl_color_map_reset(c);
+        igl_cmap_reset(c);
     reset_state(c, call);
 }
 
@@ -831,7 +831,7 @@ void gbegin(void) { begin("gbegin", 0); }
 void greset(void)
 {
     struct igl_context *c = igl_context();
-    igl_color_map_reset(c);
+    igl_cmap_reset(c);
     reset_state(c, "greset");
 }
 
