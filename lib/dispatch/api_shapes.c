@@ -3,10 +3,10 @@
  * api_shapes.c - the entry points of the drawing stages beside the
  * primitive stage: arcs, screen boxes, splf and bbox2 (arc.c), cubic
  * curves and patches (curve.c), NURBS (nurbs.c), raster text (text.c)
- * and the font definers (font.c).  The recorded ones only check and convert their arguments
- * and pack the op (api_int.h), as api.c's do; the queries read the
- * stage's state through its header.  The stage files keep the handlers
- * ops.def names.
+ * and the font definers (font.c).  The recorded ones only check and
+ * convert their arguments and pack the op (api_int.h), as api.c's do;
+ * the queries read the stage's state through its header.  The stage
+ * files keep the handlers ops.def names.
  */
 #include <math.h>
 #include <stddef.h>
@@ -26,8 +26,8 @@
 #define ARC_FORM(name, code, T)                                             \
     void name(T x, T y, T r, Angle s, Angle e)                              \
     {                                                                       \
-        float v[5] = { (float)x, (float)y, (float)r, s, e };          \
-        opf(code, v, 5);                                                        \
+        const float v[5] = { (float)x, (float)y, (float)r, s, e };          \
+        opf(code, v, 5);                                                    \
     }
 ARC_FORM(arc, IGL_OP_ARC, Coord)
 ARC_FORM(arci, IGL_OP_ARC, Icoord)
@@ -39,7 +39,7 @@ ARC_FORM(arcfs, IGL_OP_ARCF, Scoord)
 #define ARCX_FORM(name, code, T)                                            \
     void name(T x, T y, T rx, T ry, Angle s, Angle e)                       \
     {                                                                       \
-        float v[6] = { (float)x, (float)y, (float)rx, (float)ry,      \
+        const float v[6] = { (float)x, (float)y, (float)rx, (float)ry,      \
                              s, e };                                        \
         opf(code, v, 6);                                                    \
     }
@@ -53,8 +53,8 @@ ARCX_FORM(arcxfs, IGL_OP_ARCXF, Scoord)
 #define BOX_FORM(name, code, T)                                             \
     void name(T x1, T y1, T x2, T y2)                                       \
     {                                                                       \
-        float v[4] = { (float)x1, (float)y1, (float)x2, (float)y2 };  \
-        opf(code, v, 4);                                                        \
+        const float v[4] = { (float)x1, (float)y1, (float)x2, (float)y2 };  \
+        opf(code, v, 4);                                                    \
     }
 BOX_FORM(sbox, IGL_OP_SBOX, Coord)
 BOX_FORM(sboxi, IGL_OP_SBOX, Icoord)
@@ -66,9 +66,9 @@ BOX_FORM(sboxfs, IGL_OP_SBOXF, Scoord)
 #define BBOX_FORM(name, T)                                                  \
     void name(Screencoord xmin, Screencoord ymin, T x1, T y1, T x2, T y2)   \
     {                                                                       \
-        float v[6] = { xmin, ymin, (float)x1, (float)y1, (float)x2,   \
+        const float v[6] = { xmin, ymin, (float)x1, (float)y1, (float)x2,   \
                              (float)y2 };                                   \
-        opf(IGL_OP_BBOX2, v, 6);                                                \
+        opf(IGL_OP_BBOX2, v, 6);                                            \
     }
 BBOX_FORM(bbox2, Coord)
 BBOX_FORM(bbox2i, Icoord)
@@ -78,14 +78,14 @@ BBOX_FORM(bbox2s, Scoord)
 #define SPLF_FORM(name, T, dim)                                             \
     void name(long n, const T p[][dim], const Colorindex ind[])             \
     {                                                                       \
-        struct igl_context *c = igl_context();                             \
+        struct igl_context *c = igl_context();                              \
         float *v;                                                           \
         if (n <= 0 || !p || !ind) {                                         \
             igl_warn(c, #name, "no points (ignored)");                      \
             return;                                                         \
         }                                                                   \
         if ((size_t)n > (size_t)-1 / (4 * sizeof *v) ||                     \
-            !(v = malloc(sizeof *v * 4 * (size_t)n))) {                                                           \
+            !(v = malloc(sizeof *v * 4 * (size_t)n))) {                     \
             igl_warn(c, #name, "out of memory (ignored)");                  \
             return;                                                         \
         }                                                                   \

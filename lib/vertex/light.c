@@ -441,7 +441,8 @@ void igl_light_lmcolor(struct igl_context *c, long mode)
 
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st)
 {
-    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels, st->light.lmodel);
+    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels,
+                                          st->light.lmodel);
     return lm && lm->twoside;
 }
 
@@ -479,7 +480,8 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
                         const struct igl_material *mat,
                         struct igl_light_setup *s)
 {
-    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels, st->light.lmodel);
+    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels,
+                                          st->light.lmodel);
     struct igl_lmodel lmd;
     if (!lm) {
         lmodel_defaults(&lmd);

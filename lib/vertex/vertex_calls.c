@@ -9,10 +9,8 @@
  */
 #include "color.h"
 #include "matrix.h"
-#include "planes.h"
-#include "state.h"
 
-/* ---- matrix utilities ---------------------------------------------------- */
+/* ---- matrix utilities ------------------------------------------------- */
 
 /* out = m^-1; a singular m leaves out as it was, with a warning. */
 static void invert_into(const char *call, const Matrix m, Matrix out)
@@ -45,7 +43,7 @@ void gl_invert4d(Matrix out, const Matrix m)
     invert_into("gl_invert4d", m, out);
 }
 
-/* ---- depth range ---------------------------------------------------------- */
+/* ---- depth range ------------------------------------------------------ */
 
 /* lgetdepth (SGI's libgl, the long form of getdepth): the z range
  * lsetdepth set, as lsetdepth took it. */
@@ -88,7 +86,7 @@ void zbsize(long planes)
                  "bits, not %ld (kept 24)", planes);
 }
 
-/* ---- the pop-up planes' colour -------------------------------------------- */
+/* ---- the pop-up planes' colour ---------------------------------------- */
 
 /* pupcolor(3G) (GL2): the colour drawing into the pop-up planes uses,
  * 1 to 3 (PUP_COLOR, PUP_BLACK, PUP_WHITE).  That is PUPDRAW's own
