@@ -24,7 +24,7 @@ report() {
 
 csrc=$(git ls-files 'lib/*.[ch]' 'cmd/*.[ch]' 'bench/*.[ch]' 'test/*.[ch]' \
            'include/*.h')
-allsrc="$csrc $(git ls-files 'test/*.sh' 'bench/*.sh' 'tools/*.py' Makefile)"
+allsrc="$csrc $(git ls-files 'test/*.sh' 'bench/*.sh' 'tools/*.py' Makefile 'mk/*.mk')"
 
 # shellcheck disable=SC2086
 report "no comment cites an issue number" \

@@ -22,7 +22,7 @@ ver=$(sed -n 's/^#define IRISGL_VERSION_STRING "\(.*\)"/\1/p' include/irisgl.h)
 # build DIR: a copy of what the library is made of, built in DIR
 build() {
     mkdir -p "$1"
-    cp -R Makefile include lib tools "$1"/ &&
+    cp -R Makefile mk include lib tools "$1"/ &&
     (cd "$1" && make -s -j2 CC="$CC" BUILD=b \
         CFLAGS="-O2 -g -ffile-prefix-map=$1=." \
         b/libirisgl.so.$ver b/libirisgl.a) >"$1.log" 2>&1

@@ -61,7 +61,7 @@ done
 
 # make clean removes what make made and leaves the user's out/ renders
 mkdir -p "$T/tree/out/figures"
-cp Makefile "$T/tree/"
+cp -R Makefile mk "$T/tree/"
 : > "$T/tree/out/mine.png"; : > "$T/tree/out/bridge.png"
 : > "$T/tree/out/figures/f.png"
 env -u BINDIR make -s -C "$T/tree" clean >/dev/null 2>&1
