@@ -21,11 +21,15 @@ test check: deps
 # The suite's own make calls (test/test_install.sh and others) run one
 # job at a time, as from a shell: the -j and the job server are taken out
 # of the MAKEFLAGS they inherit (the job server's descriptors are not
-# open in a recipe that is not a make).
-SUITE_MAKEFLAGS = $(filter-out -j% --jobserver-auth=% --jobserver-fds=%,$(MAKEFLAGS))
+# open in a recipe that is not a make).  The shell edits its own copy, so
+# any quoting in the command line's variables stays as make wrote it.
+SUITE_MAKEFLAGS = MAKEFLAGS=$$(printf '%s\n' "$$MAKEFLAGS" | \
+    sed -e 's/ --jobserver-[a-z]*=[^ ]*//g' -e 's/ -j[0-9]*\( \|$$\)/\1/'); \
+    export MAKEFLAGS;
 
 test-run: all $(TEST_BIN) $(TEST_EXTRA)
-	@MAKEFLAGS="$(SUITE_MAKEFLAGS)" BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
+	@$(SUITE_MAKEFLAGS) \
+	BUILD=$(BUILD) BINDIR=$(TOOLBIN) CC="$(CC)" SANFLAGS="$(SANFLAGS)" \
 	    LIB_LIBS="$(LIB_LIBS)" sh test/run.sh
 
 demo: deps
