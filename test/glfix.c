@@ -1,27 +1,67 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * glfix.c - fixtures shared by the IRIS GL behaviour tests (see glfix.h).
+ * glfix.c - the fixture kit shared by the drawing tests (see glfix.h).
  */
 #include "glfix.h"
 
 #include "base.h"
 #include "harness.h"
-#include "pixtest.h"
 
-#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-/* ---- windows and pixels ------------------------------------------ */
+/* ---- PRNG --------------------------------------------------------------- */
 
-/* pt_window's RGB window, with its buffers cleared to opaque black. */
+void fx_seed(fx_rng *r, uint64_t seed)
+{
+    r->s = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
+    if (!r->s)
+        r->s = 1;
+}
+
+uint64_t fx_next(fx_rng *r)
+{
+    uint64_t x = r->s;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    r->s = x;
+    return x * 0x2545F4914F6CDD1Dull;
+}
+
+long fx_below(fx_rng *r, long n)
+{
+    return n > 0 ? (long)(fx_next(r) % (uint64_t)n) : 0;
+}
+
+double fx_uniform(fx_rng *r, double lo, double hi)
+{
+    double u = (double)(fx_next(r) >> 11) / 9007199254740992.0;
+    return lo + (hi - lo) * u;
+}
+
+/* ---- windows and pixels ---------------------------------------------- */
+
+long fx_window(int w, int h, int dbl)
+{
+    long gid;
+    prefsize(w, h);
+    gid = winopen("glfix");
+    RGBmode();
+    if (dbl)
+        doublebuffer();
+    else
+        singlebuffer();
+    gconfig();
+    return gid;
+}
+
+/* fx_window's RGB window, with its buffers cleared to opaque black. */
 long fx_open(int w, int h, int dbl)
 {
-    long gid = pt_window(w, h, dbl);
+    long gid = fx_window(w, h, dbl);
     if (dbl) {
         /* clear both buffers */
         frontbuffer(TRUE);
@@ -94,24 +134,318 @@ long fx_count_not(unsigned value)
     return n;
 }
 
-/* ---- warnings ------------------------------------------------------ */
+/* ---- the draw buffer ---------------------------------------------------- */
 
-#define FX_MAX_WARNINGS 64
-static char warn_log[FX_MAX_WARNINGS][512];
-static int warn_n;
-
-static void log_warning(const char *msg, void *user)
+static irisgl_framebuffer current_fb(void)
 {
+    irisgl_framebuffer fb;
+    memset(&fb, 0, sizeof fb);
+    irisgl_get_framebuffer(&fb);
+    return fb;
+}
+
+unsigned *fx_draw_pixels(void)
+{
+    irisgl_framebuffer fb = current_fb();
+    /* Drawing goes to the back buffer of a double-buffered window unless
+     * frontbuffer(TRUE) was asked for; these tests read what they drew. */
+    if (getgconfig(GC_DOUBLE) && (getbuffer() & 1))
+        return fb.back;
+    return fb.front;
+}
+
+int *fx_zbuf(void)
+{
+    return current_fb().z;
+}
+
+void fx_size(int *w, int *h)
+{
+    irisgl_framebuffer fb = current_fb();
+    *w = fb.width;
+    *h = fb.height;
+}
+
+long fx_drawn(void)
+{
+    int w, h;
+    long n = 0;
+    const unsigned *p = fx_draw_pixels();
+    fx_size(&w, &h);
+    for (long i = 0; i < (long)w * h; i++)
+        n += p[i] != 0;
+    return n;
+}
+
+static void *copy_of(const void *p, size_t size)
+{
+    void *c = malloc(size);
+    if (!c) {
+        fprintf(stderr, "glfix: out of memory\n");
+        exit(2);
+    }
+    return memcpy(c, p, size);
+}
+
+unsigned *fx_copy_pixels(void)
+{
+    int w, h;
+    fx_size(&w, &h);
+    return copy_of(fx_draw_pixels(), sizeof(unsigned) * w * h);
+}
+
+int *fx_copy_z(void)
+{
+    int w, h;
+    fx_size(&w, &h);
+    return copy_of(fx_zbuf(), sizeof(int) * w * h);
+}
+
+void fx_line2(double x0, double y0, double x1, double y1)
+{
+    float a[2] = { (float)x0, (float)y0 }, b[2] = { (float)x1, (float)y1 };
+    bgnline();
+    v2f(a);
+    v2f(b);
+    endline();
+}
+
+void fx_count_overlaps_begin(void)
+{
+    blendfunction(BF_ONE, BF_ZERO);
+    cpack(0);
+    clear();
+    blendfunction(BF_ONE, BF_ONE);
+    cpack(0x00000001);
+}
+
+/* With PT_COUNT_PLAIN=1 in the environment, counting draws plainly
+ * (cpack(1), no blending) instead of adding: every pixel then reads 0 or
+ * 1, and the polygons go through the fast span loops rather than the
+ * general one, so the same reference checks cover both (see
+ * test/test_fastloops.sh). */
+void fx_count_begin(void)
+{
+    const char *plain = getenv("PT_COUNT_PLAIN");
+
+    fx_count_overlaps_begin();
+    if (plain && strcmp(plain, "1") == 0)
+        blendfunction(BF_ONE, BF_ZERO);
+}
+
+void fx_count_end(void)
+{
+    blendfunction(BF_ONE, BF_ZERO);
+}
+
+int fx_red(int x, int y)
+{
+    int w, h;
+    fx_size(&w, &h);
+    if (x < 0 || y < 0 || x >= w || y >= h)
+        return -1;
+    return (int)(fx_draw_pixels()[(size_t)y * w + x] & 0xff);
+}
+
+unsigned fx_rgba(int x, int y)
+{
+    return irisgl_rgba(fx_draw_pixels(), x, y);
+}
+
+/* ---- counting target ------------------------------------------------------ */
+
+void fx_target_init(fx_target *pt, int w, int h)
+{
+    memset(pt, 0, sizeof *pt);
+    pt->w = w;
+    pt->h = h;
+    pt->color = calloc((size_t)w * h, sizeof *pt->color);
+    pt->z = calloc((size_t)w * h, sizeof *pt->z);
+    if (!pt->color || !pt->z) {
+        fprintf(stderr, "glfix: out of memory\n");
+        exit(2);
+    }
+    pt->t.work = &pt->work;
+    pt->t.color[0] = pt->color;
+    pt->t.color[1] = NULL;
+    pt->t.z = pt->z;
+    pt->t.width = w;
+    pt->t.height = h;
+    pt->t.clip.left = 0;
+    pt->t.clip.right = w - 1;
+    pt->t.clip.bottom = 0;
+    pt->t.clip.top = h - 1;
+    pt->t.tile = pt->t.clip;
+}
+
+void fx_target_clear(fx_target *pt)
+{
+    memset(pt->color, 0, (size_t)pt->w * pt->h * sizeof *pt->color);
+}
+
+void fx_target_free(fx_target *pt)
+{
+    free(pt->color);
+    free(pt->z);
+    free(pt->work.buf);
+    memset(pt, 0, sizeof *pt);
+}
+
+void fx_fill(fx_target *pt, const int32_t *X, const int32_t *Y, int n,
+             int inclusive)
+{
+    struct igl_raster_mode m;
+    struct igl_raster_polygon p;
+    double *z = calloc((size_t)(n > 0 ? n : 1), sizeof *z);
+    float (*c)[4] = calloc((size_t)(n > 0 ? n : 1), sizeof *c);
+    memset(&m, 0, sizeof m);
+    m.flat = 1;
+    m.flat_color[0] = 1.0f / 255.0f;
+    m.ztest = 0;
+    m.zfunc = ZF_ALWAYS;
+    m.zwrite = 0;
+    m.blend_src = BF_ONE;
+    m.blend_dst = BF_ONE;
+    m.inclusive = inclusive;
+    p.n = n;
+    p.X = X;
+    p.Y = Y;
+    p.z = z;
+    p.color = (const float (*)[4])c;
+    igl_raster_fill_polygon(&pt->t, &m, &p);
+    free(z);
+    free(c);
+}
+
+/* ---- reference coverage -------------------------------------------------- */
+
+int fx_ref_inside(const int32_t *X, const int32_t *Y, int n, int64_t xc,
+                  int64_t yc)
+{
+    int odd = 0;
+    for (int i = 0; i < n; i++) {
+        int a = i, b = (i + 1) % n;
+        if (Y[a] == Y[b])
+            continue;
+        if (Y[a] > Y[b]) {
+            int t = a;
+            a = b;
+            b = t;
+        }
+        if (yc < Y[a] || yc >= Y[b])
+            continue;
+        /* crossing x <= xc  <=>  (xc - Xa) * dy - (yc - Ya) * dx >= 0 */
+        {
+            __int128 dy = (int64_t)Y[b] - Y[a], dx = (int64_t)X[b] - X[a];
+            __int128 s = (__int128)(xc - X[a]) * dy -
+                         (__int128)(yc - Y[a]) * dx;
+            if (s >= 0)
+                odd ^= 1;
+        }
+    }
+    return odd;
+}
+
+int fx_ref_inclusive(const int32_t *X, const int32_t *Y, int n, int64_t xc,
+                     int64_t yc)
+{
+    __int128 area = 0;
+    for (int i = 0; i < n; i++) {
+        int j = (i + 1) % n;
+        area += (__int128)X[i] * Y[j] - (__int128)X[j] * Y[i];
+    }
+    if (area == 0)
+        return 0;
+    for (int i = 0; i < n; i++) {
+        int j = (i + 1) % n;
+        __int128 cr = (__int128)((int64_t)X[j] - X[i]) * (yc - Y[i]) -
+                      (__int128)((int64_t)Y[j] - Y[i]) * (xc - X[i]);
+        if ((area > 0 && cr < 0) || (area < 0 && cr > 0))
+            return 0;
+    }
+    return 1;
+}
+
+long fx_compare_ref(const fx_target *pt, const int32_t *X, const int32_t *Y,
+                    int n, int inclusive, const char *what)
+{
+    long bad = 0;
+    for (int y = 0; y < pt->h; y++) {
+        for (int x = 0; x < pt->w; x++) {
+            int want = inclusive
+                ? fx_ref_inclusive(X, Y, n, fx_centre(x), fx_centre(y))
+                : fx_ref_inside(X, Y, n, fx_centre(x), fx_centre(y));
+            int got = fx_count(pt, x, y);
+            if (got != want) {
+                if (bad < 4)
+                    test_note("%s: pixel (%d,%d) drawn %d times, reference "
+                              "says %d", what, x, y, got, want);
+                bad++;
+            }
+        }
+    }
+    return bad;
+}
+
+long fx_window_vs_ref(const int32_t *X, const int32_t *Y, int n,
+                      int inclusive, const char *what)
+{
+    fx_target pt;
+    long bad;
+    const unsigned *p = fx_draw_pixels();
+    int w, h;
+    fx_size(&w, &h);
+    fx_target_init(&pt, w, h);
+    for (long i = 0; i < (long)w * h; i++)
+        pt.color[i] = p[i] & 0xff;
+    bad = fx_compare_ref(&pt, X, Y, n, inclusive, what);
+    fx_target_free(&pt);
+    return bad;
+}
+
+/* ---- warnings ------------------------------------------------------- */
+
+/* Each message is kept whole (no limit on count or length) and also
+ * appended, newline-ended, to one text for the checks that read them
+ * all at once. */
+static char **warn_msgs;
+static size_t warn_msgs_cap;
+static int warn_n;
+static char *warn_text;
+static size_t warn_len, warn_cap;
+
+static void collect_warning(const char *msg, void *user)
+{
+    size_t n = strlen(msg);
+    char **msgs = igl_grow(warn_msgs, &warn_msgs_cap, (size_t)warn_n + 1,
+                           sizeof *warn_msgs);
+    char *text = igl_grow(warn_text, &warn_cap, warn_len + n + 2, 1);
     (void)user;
-    if (warn_n < FX_MAX_WARNINGS)
-        snprintf(warn_log[warn_n], sizeof warn_log[0], "%s", msg);
+    if (msgs)
+        warn_msgs = msgs;
+    if (text)
+        warn_text = text;
+    if (!msgs || !text)
+        return;
+    warn_msgs[warn_n] = igl_strdup(msg);
+    if (!warn_msgs[warn_n])
+        return;
     warn_n++;
+    memcpy(warn_text + warn_len, msg, n);
+    warn_len += n;
+    warn_text[warn_len++] = '\n';
+    warn_text[warn_len] = 0;
 }
 
 void fx_warn_begin(void)
 {
+    for (int i = 0; i < warn_n; i++)
+        free(warn_msgs[i]);
     warn_n = 0;
-    irisgl_set_warning_handler(log_warning, NULL);
+    warn_len = 0;
+    if (warn_text)
+        warn_text[0] = 0;
+    irisgl_set_warning_handler(collect_warning, NULL);
 }
 
 void fx_warn_end(void)
@@ -126,156 +460,20 @@ int fx_warn_lines(void)
 
 const char *fx_warn_msg(int i)
 {
-    return i >= 0 && i < warn_n && i < FX_MAX_WARNINGS ? warn_log[i] : "";
+    return i >= 0 && i < warn_n ? warn_msgs[i] : "";
 }
 
 int fx_warn_find(const char *substr)
 {
     int n = 0;
-    for (int i = 0; i < warn_n && i < FX_MAX_WARNINGS; i++)
-        n += strstr(warn_log[i], substr) != NULL;
+    for (int i = 0; i < warn_n; i++)
+        n += strstr(warn_msgs[i], substr) != NULL;
     return n;
 }
 
-/* ---- child processes ----------------------------------------------- */
-
-int fx_run_self(const char *mode, const char *arg, const char *const *env,
-                char **out)
+const char *fx_warn_text(void)
 {
-    int fd[2], status;
-    pid_t pid;
-    size_t len = 0, cap = 0;
-    char *buf = NULL;
-    fflush(stdout);
-    fflush(stderr);
-    if (pipe(fd) != 0)
-        return -1;
-    pid = fork();
-    if (pid < 0) {
-        close(fd[0]);
-        close(fd[1]);
-        return -1;
-    }
-    if (pid == 0) {
-        dup2(fd[1], 1);
-        dup2(fd[1], 2);
-        close(fd[0]);
-        close(fd[1]);
-        for (int i = 0; env && env[i]; i++) {
-            char name[256];
-            const char *eq = strchr(env[i], '=');
-            size_t n = eq ? (size_t)(eq - env[i]) : strlen(env[i]);
-            if (n >= sizeof name)
-                _exit(126);
-            memcpy(name, env[i], n);
-            name[n] = 0;
-            if (eq && eq[1])
-                setenv(name, eq + 1, 1);
-            else
-                unsetenv(name);
-        }
-        execl("/proc/self/exe", "child", mode, arg ? arg : "", (char *)NULL);
-        _exit(127);
-    }
-    close(fd[1]);
-    for (;;) {
-        ssize_t got;
-        char *nb = igl_grow(buf, &cap, len + 1024, 1);
-        if (!nb)
-            break;
-        buf = nb;
-        got = read(fd[0], buf + len, cap - len - 1);
-        if (got <= 0)
-            break;
-        len += (size_t)got;
-    }
-    close(fd[0]);
-    if (buf)
-        buf[len] = 0;
-    if (waitpid(pid, &status, 0) < 0)
-        status = -1;
-    if (out)
-        *out = buf;
-    else
-        free(buf);
-    if (status == -1)
-        return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int fx_count_lines(const char *text, const char *substr)
-{
-    int n = 0;
-    while (text && *text) {
-        const char *nl = strchr(text, '\n');
-        size_t len = nl ? (size_t)(nl - text) : strlen(text);
-        char line[1024];
-        if (len >= sizeof line)
-            len = sizeof line - 1;
-        memcpy(line, text, len);
-        line[len] = 0;
-        n += strstr(line, substr) != NULL;
-        text = nl ? nl + 1 : text + strlen(text);
-    }
-    return n;
-}
-
-int fx_irisrender(const char *args, char **out)
-{
-    char cmd[4096];
-    int rc;
-
-    snprintf(cmd, sizeof cmd, "%s/irisrender --ships %s/ships %s",
-             test_env_or("BINDIR", "bin"), test_env_or("BUILD", "build"),
-             args);
-    *out = NULL;
-    rc = test_capture(cmd, out);
-    if (!*out)
-        *out = calloc(1, 1);
-    return rc;
-}
-
-const char *fx_case_dir(const char *area, const char *name)
-{
-    static char dir[600];
-    char cmd[1400];
-    const char *build = getenv("BUILD");
-    snprintf(dir, sizeof dir, "%s/test/%s/%s",
-             build && *build ? build : "build", area, name);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
-    test_capture(cmd, NULL);
-    return dir;
-}
-
-static int by_name(const void *a, const void *b)
-{
-    return strcmp(*(char *const *)a, *(char *const *)b);
-}
-
-const char *fx_listing(const char *dir)
-{
-    static char out[4096];
-    char *names[128];
-    int n = 0;
-    struct dirent *e;
-    DIR *d = opendir(dir);
-    out[0] = 0;
-    if (!d)
-        return "(no directory)";
-    while ((e = readdir(d)) != NULL && n < 128) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-            continue;
-        names[n++] = igl_strdup(e->d_name);
-    }
-    closedir(d);
-    qsort(names, (size_t)n, sizeof names[0], by_name);
-    for (int i = 0; i < n; i++) {
-        size_t used = strlen(out);
-        snprintf(out + used, sizeof out - used, "%s%s", i ? " " : "",
-                 names[i] ? names[i] : "?");
-        free(names[i]);
-    }
-    return out;
+    return warn_text ? warn_text : "";
 }
 
 /* ---- the test-side matrix toolkit ------------------------------------ */

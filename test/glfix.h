@@ -1,22 +1,49 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * glfix.h - fixtures shared by the IRIS GL behaviour tests (test_matrix,
- * test_light, test_objects, test_output, test_compat): windows, pixel
- * checks, warning capture, child processes, and a test-side matrix
- * toolkit written from the definitions (row vectors, p' = p M), so that
- * expected matrices are computed independently of lib/vertex/matrix.c.
+ * glfix.h - the fixture kit every drawing test shares: windows opened
+ * through the public API, pixel and z-buffer read-back and checks,
+ * counting draws, a counting raster target that calls the internal
+ * rasterizer directly with an independent reference for pixel coverage,
+ * a fixed-seed PRNG, warning capture, and a test-side matrix toolkit
+ * written from the definitions (row vectors, p' = p M), so that expected
+ * matrices are computed independently of lib/vertex/matrix.c.  Case
+ * bookkeeping, files and child processes are test/harness.h's.
+ *
+ * Coordinates: with a window's default ortho2(-0.5, w-0.5, -0.5, h-0.5),
+ * user coordinate (i, j) is the centre of pixel (i, j).  The reference
+ * works in the rasterizer's fixed point (1/256 pixel, pixel centres at
+ * 256*i + 128, y up).
  */
 #ifndef TEST_GLFIX_H
 #define TEST_GLFIX_H
 
+#include <stdint.h>
+
 #include "irisgl.h"
+#include "raster.h"
 /* vector helpers: igl_dot3, igl_cross3, igl_normalize3 ... */
 #include "vec.h"
 
-/* ---- windows and pixels ------------------------------------------ */
+/* ---- a fixed-seed PRNG (xorshift64*) ---------------------------------- */
 
-/* Opens a w x h RGB window (double-buffered when dbl), cleared to black
- * with the z buffer at its far end, and returns its gid. */
+typedef struct fx_rng {
+    uint64_t s;
+} fx_rng;
+
+void fx_seed(fx_rng *r, uint64_t seed);
+uint64_t fx_next(fx_rng *r);
+/* Uniform in [0, n). */
+long fx_below(fx_rng *r, long n);
+/* Uniform in [lo, hi). */
+double fx_uniform(fx_rng *r, double lo, double hi);
+
+/* ---- windows and pixels ---------------------------------------------- */
+
+/* Opens a w x h RGB window (double-buffered when dbl), makes it current
+ * and returns its gid. */
+long fx_window(int w, int h, int dbl);
+/* fx_window, with both buffers cleared to opaque black and the z buffer
+ * at its far end. */
 long fx_open(int w, int h, int dbl);
 
 /* The pixel of the visible buffer, 0xAABBGGRR, or 0xdeadbeef outside. */
@@ -39,38 +66,117 @@ int fx_distinct(int x0, int y0, int x1, int y1, unsigned *first);
 /* Number of pixels of the visible buffer different from value. */
 long fx_count_not(unsigned value);
 
-/* ---- warnings ------------------------------------------------------ */
+/* ---- the draw buffer ---------------------------------------------------- */
 
-/* Routes warnings into a log (instead of stderr) until fx_warn_end. */
+/* The current window's pixels: the buffer being drawn (the back buffer
+ * when double-buffered and drawing to the back, else the front; compare
+ * fx_pixel, which reads the visible one). */
+unsigned *fx_draw_pixels(void);
+int *fx_zbuf(void);
+void fx_size(int *w, int *h);
+
+/* Pixels of the current window's draw buffer that are not 0. */
+long fx_drawn(void);
+/* malloc'd copies of the draw buffer and of the z buffer. */
+unsigned *fx_copy_pixels(void);
+int *fx_copy_z(void);
+/* bgnline(); two vertices; endline() in user coordinates. */
+void fx_line2(double x0, double y0, double x1, double y1);
+
+/* Clears colour to 0 and starts counting: every fragment adds 1 to red
+ * (blendfunction(BF_ONE, BF_ONE) with the colour 1/255). */
+void fx_count_begin(void);
+/* The same, always adding: for checks that count overlaps (2 = twice). */
+void fx_count_overlaps_begin(void);
+/* Back to no blending. */
+void fx_count_end(void);
+/* Red channel of pixel (x, y) of the current window. */
+int fx_red(int x, int y);
+/* The colour pixel (x, y) of the draw buffer shows, 0xAABBGGRR: colour-map
+ * indices and system planes resolved (irisgl_rgba). */
+unsigned fx_rgba(int x, int y);
+
+/* ---- a counting target for igl_raster_fill_polygon --------------------- */
+
+typedef struct fx_target {
+    struct igl_raster_target t;
+    struct igl_raster_work work;
+    uint32_t *color;
+    int32_t *z;
+    int w, h;
+} fx_target;
+
+void fx_target_init(fx_target *pt, int w, int h);
+void fx_target_clear(fx_target *pt);
+void fx_target_free(fx_target *pt);
+/* Fills the fixed-point polygon X, Y (n vertices) adding 1 to every
+ * covered pixel (flat, blended BF_ONE + BF_ONE). */
+void fx_fill(fx_target *pt, const int32_t *X, const int32_t *Y, int n,
+             int inclusive);
+static inline int fx_count(const fx_target *pt, int x, int y)
+{
+    return (int)(pt->color[(size_t)y * pt->w + x] & 0xff);
+}
+
+/* ---- reference coverage -------------------------------------------------- */
+
+/* Point sampling, even-odd, bottom-left rule: the centre (xc, yc) (fixed
+ * point) is covered when an odd number of non-horizontal edges e, taken
+ * bottom end lo to top end hi, have lo.Y <= yc < hi.Y and cross the row
+ * at or left of xc.  This is the sample point moved by (eps, eps^2):
+ * exact integer cross products, no stepping. */
+int fx_ref_inside(const int32_t *X, const int32_t *Y, int n, int64_t xc,
+                  int64_t yc);
+
+/* Inclusive coverage of a convex polygon with non-zero area: the centre
+ * lies inside or on the boundary. */
+int fx_ref_inclusive(const int32_t *X, const int32_t *Y, int n, int64_t xc,
+                     int64_t yc);
+
+/* Compares the target's counts with the reference (inclusive or not)
+ * over the whole target; returns the number of differing pixels and
+ * reports the first few. */
+long fx_compare_ref(const fx_target *pt, const int32_t *X, const int32_t *Y,
+                    int n, int inclusive, const char *what);
+
+/* The same for the current window's counts (fx_count_begin). */
+long fx_window_vs_ref(const int32_t *X, const int32_t *Y, int n,
+                      int inclusive, const char *what);
+
+/* Pixel centre of pixel i in fixed point. */
+static inline int64_t fx_centre(int i)
+{
+    return (int64_t)i * IGL_SUBPIXEL_ONE + IGL_SUBPIXEL_ONE / 2;
+}
+
+/* A user coordinate (default ortho2: pixel centre at integers) to the
+ * window's fixed point: (u + 0.5) * 256. */
+static inline int32_t fx_user_fixed(double u)
+{
+    double s = (u + 0.5) * IGL_SUBPIXEL_ONE;
+    return (int32_t)(s < 0 ? s - 0.5 : s + 0.5);
+}
+
+/* Rounds a user coordinate to the 1/256 grid, so the snapped position
+ * is known exactly. */
+static inline double fx_grid(double u)
+{
+    double s = u * IGL_SUBPIXEL_ONE;
+    s = s < 0 ? -(double)(long long)(-s + 0.5) : (double)(long long)(s + 0.5);
+    return s / IGL_SUBPIXEL_ONE;
+}
+
+/* ---- warnings ------------------------------------------------------- */
+
+/* Collects warnings (through irisgl_set_warning_handler) instead of
+ * printing them, until fx_warn_end; fx_warn_begin forgets earlier ones. */
 void fx_warn_begin(void);
 void fx_warn_end(void);
 int fx_warn_lines(void);                /* messages received */
 const char *fx_warn_msg(int i);         /* the i-th, or "" */
 int fx_warn_find(const char *substr);   /* messages containing substr */
-
-/* ---- child processes ----------------------------------------------- */
-
-/* Runs this test program again as "<self> mode arg" with the environment
- * changed by env ("NAME=value" entries, "NAME=" unsets; NULL-terminated)
- * and stdout+stderr captured into *out (malloc'd).  Returns the exit
- * status, 128 + signal, or -1. */
-int fx_run_self(const char *mode, const char *arg, const char *const *env,
-                char **out);
-
-/* Number of lines of text containing substr. */
-int fx_count_lines(const char *text, const char *substr);
-
-/* A fresh empty directory $BUILD/test/<area>/<name>; returns its path
- * (static storage, one per area call). */
-const char *fx_case_dir(const char *area, const char *name);
-
-/* Runs $BINDIR/irisrender --ships $BUILD/ships ARGS (through the
- * shell): the exit status, stdout and stderr in *out (malloc'd, never
- * NULL). */
-int fx_irisrender(const char *args, char **out);
-
-/* Entries of dir, sorted and space separated ("" when empty). */
-const char *fx_listing(const char *dir);
+/* Every message received, each ended by a newline ("" when none). */
+const char *fx_warn_text(void);
 
 /* ---- the test-side matrix toolkit ------------------------------------ */
 

@@ -8,6 +8,7 @@
 #include "base.h"
 #include "context.h"
 
+#include <dirent.h>
 #include <png.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -16,6 +17,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 static int cases_passed, cases_failed;
 static int current_failed;
@@ -290,4 +292,144 @@ const char *test_env_or(const char *name, const char *def)
 {
     const char *v = getenv(name);
     return v && *v ? v : def;
+}
+
+/* ---- child processes and directories ---------------------------------- */
+
+int test_run_self(const char *mode, const char *arg, const char *const *env,
+                char **out)
+{
+    int fd[2], status;
+    pid_t pid;
+    size_t len = 0, cap = 0;
+    char *buf = NULL;
+    fflush(stdout);
+    fflush(stderr);
+    if (pipe(fd) != 0)
+        return -1;
+    pid = fork();
+    if (pid < 0) {
+        close(fd[0]);
+        close(fd[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        dup2(fd[1], 1);
+        dup2(fd[1], 2);
+        close(fd[0]);
+        close(fd[1]);
+        for (int i = 0; env && env[i]; i++) {
+            char name[256];
+            const char *eq = strchr(env[i], '=');
+            size_t n = eq ? (size_t)(eq - env[i]) : strlen(env[i]);
+            if (n >= sizeof name)
+                _exit(126);
+            memcpy(name, env[i], n);
+            name[n] = 0;
+            if (eq && eq[1])
+                setenv(name, eq + 1, 1);
+            else
+                unsetenv(name);
+        }
+        execl("/proc/self/exe", "child", mode, arg ? arg : "", (char *)NULL);
+        _exit(127);
+    }
+    close(fd[1]);
+    for (;;) {
+        ssize_t got;
+        char *nb = igl_grow(buf, &cap, len + 1024, 1);
+        if (!nb)
+            break;
+        buf = nb;
+        got = read(fd[0], buf + len, cap - len - 1);
+        if (got <= 0)
+            break;
+        len += (size_t)got;
+    }
+    close(fd[0]);
+    if (buf)
+        buf[len] = 0;
+    if (waitpid(pid, &status, 0) < 0)
+        status = -1;
+    if (out)
+        *out = buf;
+    else
+        free(buf);
+    if (status == -1)
+        return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int test_count_lines(const char *text, const char *substr)
+{
+    int n = 0;
+    while (text && *text) {
+        const char *nl = strchr(text, '\n');
+        size_t len = nl ? (size_t)(nl - text) : strlen(text);
+        char line[1024];
+        if (len >= sizeof line)
+            len = sizeof line - 1;
+        memcpy(line, text, len);
+        line[len] = 0;
+        n += strstr(line, substr) != NULL;
+        text = nl ? nl + 1 : text + strlen(text);
+    }
+    return n;
+}
+
+int test_irisrender(const char *args, char **out)
+{
+    char cmd[4096];
+    int rc;
+
+    snprintf(cmd, sizeof cmd, "%s/irisrender --ships %s/ships %s",
+             test_env_or("BINDIR", "bin"), test_env_or("BUILD", "build"),
+             args);
+    *out = NULL;
+    rc = test_capture(cmd, out);
+    if (!*out)
+        *out = calloc(1, 1);
+    return rc;
+}
+
+const char *test_case_dir(const char *area, const char *name)
+{
+    static char dir[600];
+    char cmd[1400];
+    snprintf(dir, sizeof dir, "%s/test/%s/%s", test_env_or("BUILD", "build"),
+             area, name);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
+    test_capture(cmd, NULL);
+    return dir;
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+const char *test_listing(const char *dir)
+{
+    static char out[4096];
+    char *names[128];
+    int n = 0;
+    struct dirent *e;
+    DIR *d = opendir(dir);
+    out[0] = 0;
+    if (!d)
+        return "(no directory)";
+    while ((e = readdir(d)) != NULL && n < 128) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        names[n++] = igl_strdup(e->d_name);
+    }
+    closedir(d);
+    qsort(names, (size_t)n, sizeof names[0], by_name);
+    for (int i = 0; i < n; i++) {
+        size_t used = strlen(out);
+        snprintf(out + used, sizeof out - used, "%s%s", i ? " " : "",
+                 names[i] ? names[i] : "?");
+        free(names[i]);
+    }
+    return out;
 }

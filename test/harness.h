@@ -62,4 +62,28 @@ char *test_slurp(const char *path, size_t *len);
  * (BINDIR and BUILD as test/run.sh passes them). */
 const char *test_env_or(const char *name, const char *def);
 
+/* ---- child processes and directories --------------------------------- */
+
+/* Runs this test program again as "<self> mode arg" with the environment
+ * changed by env ("NAME=value" entries, "NAME=" unsets; NULL-terminated)
+ * and stdout+stderr captured into *out (malloc'd).  Returns the exit
+ * status, 128 + signal, or -1. */
+int test_run_self(const char *mode, const char *arg, const char *const *env,
+                char **out);
+
+/* Number of lines of text containing substr. */
+int test_count_lines(const char *text, const char *substr);
+
+/* A fresh empty directory $BUILD/test/<area>/<name>; returns its path
+ * (static storage, one per area call). */
+const char *test_case_dir(const char *area, const char *name);
+
+/* Runs $BINDIR/irisrender --ships $BUILD/ships ARGS (through the
+ * shell): the exit status, stdout and stderr in *out (malloc'd, never
+ * NULL). */
+int test_irisrender(const char *args, char **out);
+
+/* Entries of dir, sorted and space separated ("" when empty). */
+const char *test_listing(const char *dir);
+
 #endif

@@ -377,7 +377,7 @@ static void destination(double lat, double lon, double range, double b,
 
 static const char *case_dir(const char *name)
 {
-    return fx_case_dir("ais", name);
+    return test_case_dir("ais", name);
 }
 
 static const char *write_log(const char *dir, const char *name,
@@ -399,7 +399,7 @@ static const char *write_log(const char *dir, const char *name,
 
 static int run(const char *args, char **out)
 {
-    return fx_irisrender(args, out);
+    return test_irisrender(args, out);
 }
 
 struct listed {
@@ -866,7 +866,7 @@ static void garbage(void)
              "--view both --list -o %s", log, OWN_LAT, OWN_LON, png);
     rc = run(args, &out);
     CHECK(rc == 0, "status %d: %.2000s", rc, out);
-    CHECK(fx_count_lines(out, "warning") == 1, "one summary: %.2000s", out);
+    CHECK(test_count_lines(out, "warning") == 1, "one summary: %.2000s", out);
     free(out);
     free(t.s);
 }

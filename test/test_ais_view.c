@@ -10,7 +10,6 @@
  */
 #include "glfix.h"
 #include "harness.h"
-#include "pixtest.h"
 #include "irisrender/ais_parts.h"
 
 #include <math.h>
@@ -135,10 +134,10 @@ static void scaled_to_length_and_beam(void)
     if (!v)
         return;
     ais_view_draw(v, &tracks, &opts, 0);
-    got = columns_drawn(pt_pixels(), W / 2 - 60, W / 2 + 60);
+    got = columns_drawn(fx_draw_pixels(), W / 2 - 60, W / 2 + 60);
     CHECK(fabs(got - want_len) <= 4, "broadside: %d columns, want %.1f",
           got, want_len);
-    got = columns_drawn(pt_pixels(), (int)x_beam - 20, (int)x_beam + 20);
+    got = columns_drawn(fx_draw_pixels(), (int)x_beam - 20, (int)x_beam + 20);
     /* the tanker's deckhouse and its perspective add a little */
     CHECK(fabs(got - want_beam) <= 3, "bow on: %d columns, want %.1f", got,
           want_beam);
@@ -173,11 +172,11 @@ static void fades_by_screen_door(void)
         return;
     opts.fade = 90;
     ais_view_draw(v, &tracks, &opts, 0);
-    whole = ship_pixels(pt_pixels());
+    whole = ship_pixels(fx_draw_pixels());
     ais_view_draw(v, &tracks, &opts, 85);
-    faded = ship_pixels(pt_pixels());
+    faded = ship_pixels(fx_draw_pixels());
     ais_view_draw(v, &tracks, &opts, 95);
-    gone = ship_pixels(pt_pixels());
+    gone = ship_pixels(fx_draw_pixels());
     CHECK(whole > 100, "the whole ship: %d pixels", whole);
     CHECK(faded > whole / 8 && faded < whole * 3 / 8,
           "at 85 s: %d pixels of %d, want about a quarter", faded, whole);
@@ -205,11 +204,11 @@ static void placed_from_its_antenna(void)
     if (!v)
         return;
     ais_view_draw(v, &tracks, &opts, 0);
-    sky = pt_pixels()[(size_t)(H - 1) * W] & 0xffffff;
-    sea = pt_pixels()[0] & 0xffffff;
+    sky = fx_draw_pixels()[(size_t)(H - 1) * W] & 0xffffff;
+    sea = fx_draw_pixels()[0] & 0xffffff;
     for (x = 0; x < W; x++)
         for (y = H / 2 - 15; y < H / 2 + 15; y++)
-            if (!background(pt_pixels()[(size_t)y * W + (size_t)x], sky,
+            if (!background(fx_draw_pixels()[(size_t)y * W + (size_t)x], sky,
                             sea)) {
                 sum += x;
                 n++;
@@ -246,15 +245,15 @@ static void pick_bridge_and_plan(void)
     CHECK(got == 1, "at 020: picked %ld, want 1", got);
     /* the selected ship's details are written along the top, in red */
     ais_view_draw(v, &tracks, &opts, 0);
-    CHECK(red_pixels(pt_pixels(), H - 25, H) > 20,
+    CHECK(red_pixels(fx_draw_pixels(), H - 25, H) > 20,
           "no details of the selected ship at the top (%d red pixels)",
-          red_pixels(pt_pixels(), H - 25, H));
+          red_pixels(fx_draw_pixels(), H - 25, H));
     setvaluator(MOUSEX, W / 4, 0, W);
     setvaluator(MOUSEY, H * 3 / 4, 0, H);
     got = ais_view_pick(v, &tracks, &opts, 0);
     CHECK(got == -1, "the sky: picked %ld, want none", got);
     ais_view_draw(v, &tracks, &opts, 0);
-    CHECK(red_pixels(pt_pixels(), H - 25, H) == 0,
+    CHECK(red_pixels(fx_draw_pixels(), H - 25, H) == 0,
           "details shown with nothing selected");
     ais_view_close(v);
 

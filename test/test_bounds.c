@@ -268,7 +268,7 @@ static int run_events(const char *path, const char *text, size_t len,
         fclose(f);
     }
     snprintf(events, sizeof events, "IRISGL_EVENTS=%s", path);
-    return fx_run_self("events", "", env, out);
+    return test_run_self("events", "", env, out);
 }
 
 /* Every line of an event script is at most 1 MiB (base.h): a longer one,
@@ -278,7 +278,7 @@ static int run_events(const char *path, const char *text, size_t len,
  * the NUL and echo the whole token. */
 static void event_script_lines_are_bounded(void)
 {
-    const char *dir = fx_case_dir("bounds", "events");
+    const char *dir = test_case_dir("bounds", "events");
     size_t big = 1100000, len;
     char path[1024], want[1200], *text = malloc(big + 64), *out = NULL;
     int rc;
@@ -329,7 +329,7 @@ static void event_script_lines_are_bounded(void)
 
 static void addtop_integer_is_never_a_function(void)
 {
-    const char *dir = fx_case_dir("bounds", "addtop");
+    const char *dir = test_case_dir("bounds", "addtop");
     static char events[1100];
     const char *env[] = { events, "IRISGL_OUTPUT=", "IRISGL_QUIET=1", NULL };
     char path[1024], *out = NULL;
@@ -344,42 +344,42 @@ static void addtop_integer_is_never_a_function(void)
     fputs("menu 1\nmenu 2 1\nmenu 3\n", f);
     fclose(f);
     snprintf(events, sizeof events, "IRISGL_EVENTS=%s", path);
-    rc = fx_run_self("addtop", "", env, &out);
+    rc = test_run_self("addtop", "", env, &out);
     /* item 1 returns its position (no function); "a" rolls into sub,
      * whose item 1 returns 1; "b" has no submenu and returns 3 */
     CHECK(rc == 0, "child exited %d:\n%s", rc, out ? out : "");
     CHECK(out && strstr(out, "choices 1 1 3"), "dopup gave:\n%s",
           out ? out : "");
-    CHECK(out && fx_count_lines(out, "addtop: %f and %F need a C function")
+    CHECK(out && test_count_lines(out, "addtop: %f and %F need a C function")
                      == 1,
           "no warning for %%f from FORTRAN:\n%s", out ? out : "");
-    CHECK(out && fx_count_lines(out, "addtop: more than one %m or %f") == 1,
+    CHECK(out && test_count_lines(out, "addtop: more than one %m or %f") == 1,
           "no warning for the second %%m:\n%s", out ? out : "");
     free(out);
 }
 
 static void forked_child_never_writes_parent_frames(void)
 {
-    const char *dir = fx_case_dir("bounds", "fork");
+    const char *dir = test_case_dir("bounds", "fork");
     static char output[1100];
     const char *env[] = { output, "IRISGL_EVENTS=", "IRISGL_QUIET=1", NULL };
     char *out = NULL;
     int rc;
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/f%%d.png", dir);
-    rc = fx_run_self("fork", "", env, &out);
+    rc = test_run_self("fork", "", env, &out);
     CHECK(rc == 0, "child exited %d:\n%s", rc, out ? out : "");
-    CHECK(strcmp(fx_listing(dir), "f0.png") == 0,
-          "files %s, want only the parent's f0.png", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f0.png") == 0,
+          "files %s, want only the parent's f0.png", test_listing(dir));
     free(out);
-    dir = fx_case_dir("bounds", "fork-own");
+    dir = test_case_dir("bounds", "fork-own");
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/f%%d.png", dir);
-    rc = fx_run_self("fork-own", "own", env, &out);
+    rc = test_run_self("fork-own", "own", env, &out);
     CHECK(rc == 0, "child exited %d:\n%s", rc, out ? out : "");
-    CHECK(strncmp(fx_listing(dir), "f0", 2) == 0 &&
-              strchr(fx_listing(dir), ' ') &&
-              !strchr(strchr(fx_listing(dir), ' ') + 1, ' '),
+    CHECK(strncmp(test_listing(dir), "f0", 2) == 0 &&
+              strchr(test_listing(dir), ' ') &&
+              !strchr(strchr(test_listing(dir), ' ') + 1, ' '),
           "files %s, want the parent's f0.png and the child's own window's",
-          fx_listing(dir));
+          test_listing(dir));
     free(out);
 }
 

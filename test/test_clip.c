@@ -13,7 +13,7 @@
 #include "clip.h"
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <float.h>
 #include <math.h>
@@ -66,7 +66,7 @@ static void near_ab(void)
 
 static void near_plane_against_hand_clipped(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     unsigned *got, *want;
     int *zgot, *zwant;
     long diff_cov = 0, diff_col = 0, diff_z = 0, n = 0;
@@ -80,8 +80,8 @@ static void near_plane_against_hand_clipped(void)
     col3(0, 0, 1);
     vtx3(0, -0.5, 1);
     endpolygon();
-    got = pt_copy_pixels();
-    zgot = pt_copy_z();
+    got = fx_copy_pixels();
+    zgot = fx_copy_z();
     clear_all();
     bgnpolygon();
     near_ab();
@@ -90,8 +90,8 @@ static void near_plane_against_hand_clipped(void)
     col3(0.5, 0, 0.5);
     vtx3(-0.5, -0.75, -1.0000001);
     endpolygon();
-    want = pt_copy_pixels();
-    zwant = pt_copy_z();
+    want = fx_copy_pixels();
+    zwant = fx_copy_z();
     for (int i = 0; i < 64 * 64; i++) {
         int a = got[i] != 0, b = want[i] != 0;
         if (a != b) {
@@ -157,7 +157,7 @@ static void near_plane_line(void)
      * 32 (window x 32.5).  From (0,-0.4,-3) to (0,-0.4,1) behind the
      * eye the near plane leaves (0,-0.4,-1): window y = 32 - 12.8 = 19.2;
      * the far end is at y = 32 - 12.8/3 = 27.73: rows 19..27. */
-    long gid = pt_window(65, 64, 0);
+    long gid = fx_window(65, 64, 0);
     unsigned *a;
     perspective(900, 65.0f / 64.0f, 1.0f, 100.0f);
     cpack(0);
@@ -167,7 +167,7 @@ static void near_plane_line(void)
     vtx3(0, -0.4, -3);
     vtx3(0, -0.4, 1);
     endline();
-    a = pt_copy_pixels();
+    a = fx_copy_pixels();
     for (int y = 0; y < 64; y++)
         for (int x = 0; x < 65; x++) {
             int want = x == 32 && y >= 19 && y <= 27;
@@ -182,7 +182,7 @@ static void near_plane_line(void)
 
 static void fully_outside_each_side(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     /* eye space triangles outside one plane of perspective(900,1,1,100):
      * |x| > -z, |y| > -z, z > -1 (in front of near, or behind the eye),
      * z < -100 */
@@ -206,8 +206,8 @@ static void fully_outside_each_side(void)
         for (int v = 0; v < 3; v++)
             vtx3(tris[t][3 * v], tris[t][3 * v + 1], tris[t][3 * v + 2]);
         endpolygon();
-        CHECK(pt_drawn() == 0, "triangle outside %s: %ld pixels drawn",
-              names[t], pt_drawn());
+        CHECK(fx_drawn() == 0, "triangle outside %s: %ld pixels drawn",
+              names[t], fx_drawn());
     }
     /* a control: the same colour inside is drawn */
     bgnpolygon();
@@ -215,7 +215,7 @@ static void fully_outside_each_side(void)
     vtx3(1, -1, -5);
     vtx3(0, 1, -5);
     endpolygon();
-    CHECK(pt_drawn() > 50, "control triangle inside: %ld pixels", pt_drawn());
+    CHECK(fx_drawn() > 50, "control triangle inside: %ld pixels", fx_drawn());
     winclose(gid);
 }
 
@@ -224,7 +224,7 @@ static void fully_outside_each_side(void)
  * the top-left corner (-0.5, 63.5) half a pixel above it. */
 static void outside_past_a_corner(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     cpack(0);
     clear();
     cpack(0xffffffff);
@@ -233,21 +233,21 @@ static void outside_past_a_corner(void)
     vtx3(4, 68.5, 0);
     vtx3(-20, 90, 0);
     endpolygon();
-    CHECK(pt_drawn() == 0, "past the corner: %ld pixels drawn", pt_drawn());
+    CHECK(fx_drawn() == 0, "past the corner: %ld pixels drawn", fx_drawn());
     /* moved 1 px down-right it covers the corner pixel (0,63) */
     bgnpolygon();
     vtx3(-2, 60.5, 0);
     vtx3(5, 67.5, 0);
     vtx3(-19, 89, 0);
     endpolygon();
-    CHECK(pt_drawn() >= 1 && pt_pixels()[63 * 64] != 0,
-          "moved over the corner: %ld pixels", pt_drawn());
+    CHECK(fx_drawn() >= 1 && fx_draw_pixels()[63 * 64] != 0,
+          "moved over the corner: %ld pixels", fx_drawn());
     winclose(gid);
 }
 
 static void w_not_positive(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     cpack(0);
     clear();
     cpack(0xffffffff);
@@ -258,20 +258,20 @@ static void w_not_positive(void)
     vtx4(-50, -10, 0, -1);
     vtx4(-30, -50, 0, -1);
     endpolygon();
-    CHECK(pt_drawn() == 0, "all w = -1: %ld pixels drawn", pt_drawn());
+    CHECK(fx_drawn() == 0, "all w = -1: %ld pixels drawn", fx_drawn());
     bgnpolygon();
     vtx4(10, 10, 0, 0);
     vtx4(50, 10, 0, 0);
     vtx4(30, 50, 0, 0);
     endpolygon();
-    CHECK(pt_drawn() == 0, "all w = 0: %ld pixels drawn", pt_drawn());
+    CHECK(fx_drawn() == 0, "all w = 0: %ld pixels drawn", fx_drawn());
     bgnpolygon();
     vtx4(10, 10, 0, 0);
     vtx4(-50, -10, 0, -2);
     vtx4(30, 50, 0, -1e-9);
     vtx4(0, 0, 0, -0.0);
     endpolygon();
-    CHECK(pt_drawn() == 0, "w = 0 and w < 0 mixed: %ld pixels drawn", pt_drawn());
+    CHECK(fx_drawn() == 0, "w = 0 and w < 0 mixed: %ld pixels drawn", fx_drawn());
     /* All vertices behind the eye in a perspective view. */
     perspective(900, 1.0f, 1.0f, 100.0f);
     bgnpolygon();
@@ -279,8 +279,8 @@ static void w_not_positive(void)
     vtx3(1, -1, 3);
     vtx3(0, 1, 3);
     endpolygon();
-    CHECK(pt_drawn() == 0, "triangle behind the eye: %ld pixels drawn",
-          pt_drawn());
+    CHECK(fx_drawn() == 0, "triangle behind the eye: %ld pixels drawn",
+          fx_drawn());
     bgnline();
     vtx3(-1, -1, 3);
     vtx3(1, 1, 2);
@@ -288,8 +288,8 @@ static void w_not_positive(void)
     bgnpoint();
     vtx3(0.1, 0.1, 2);
     endpoint();
-    CHECK(pt_drawn() == 0, "line and point behind the eye: %ld pixels",
-          pt_drawn());
+    CHECK(fx_drawn() == 0, "line and point behind the eye: %ld pixels",
+          fx_drawn());
     /* One vertex at infinity in direction +x (w = 0): the triangle is
      * the half-strip x >= 10, 10 <= y <= 20 (user coordinates = pixel
      * centres), half-open at the top: rows 10..19, columns 10..63. */
@@ -307,10 +307,10 @@ static void w_not_positive(void)
         for (int y = 0; y < 64; y++)
             for (int x = 0; x < 64; x++) {
                 int want = x >= 10 && y >= 10 && y <= 19;
-                bad += (pt_pixels()[y * 64 + x] != 0) != want;
+                bad += (fx_draw_pixels()[y * 64 + x] != 0) != want;
             }
         CHECK(bad == 0, "vertex at infinity: %ld pixels wrong (drawn %ld, "
-              "want %d)", bad, pt_drawn(), 54 * 10);
+              "want %d)", bad, fx_drawn(), 54 * 10);
     }
     winclose(gid);
 }
@@ -348,7 +348,7 @@ static void ocean_case(double fovy_deg, double far, double D, int W, int H)
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             int want = y < rows;
-            int got = pt_pixels()[y * W + x] != 0;
+            int got = fx_draw_pixels()[y * W + x] != 0;
             if (got != want) {
                 if (bad < 4)
                     test_note("ocean (far %g, D %g): pixel (%d,%d) %s", far,
@@ -359,7 +359,7 @@ static void ocean_case(double fovy_deg, double far, double D, int W, int H)
     CHECK(bad == 0, "ocean: want rows 0..%d filled (horizon at y = %.3f), "
           "%ld pixels wrong", rows - 1, yh, bad);
     /* Further up the screen is further away: z grows with the row. */
-    z = pt_zbuf();
+    z = fx_zbuf();
     for (int y = 1; y < rows; y++)
         CHECK(z[y * W + W / 2] >= z[(y - 1) * W + W / 2],
               "ocean z must grow towards the horizon (row %d)", y);
@@ -369,7 +369,7 @@ static void ocean_case(double fovy_deg, double far, double D, int W, int H)
 
 static void ocean_from_a_bridge(void)
 {
-    long gid = pt_window(160, 120, 0);
+    long gid = fx_window(160, 120, 0);
     /* far edge inside the view volume: horizon 60 - 60*1.732*20/500 */
     ocean_case(60, 10000, 500, 160, 120);
     /* far edge beyond the far plane: the far plane cuts at 300 m */
@@ -382,21 +382,21 @@ static void ocean_from_a_bridge(void)
 /* ---- shared edges crossing clip planes --------------------------------------- */
 
 static void draw_ground_mesh(double y0, double x0, double x1, double z0,
-                             double z1, int n, pt_rng *r)
+                             double z1, int n, fx_rng *r)
 {
     double dx = (x1 - x0) / n, dz = (z1 - z0) / n;
     double *gx = malloc(sizeof(double) * (n + 1) * (n + 1));
     double *gz = malloc(sizeof(double) * (n + 1) * (n + 1));
     for (int j = 0; j <= n; j++)
         for (int i = 0; i <= n; i++) {
-            gx[j * (n + 1) + i] = x0 + i * dx + pt_uniform(r, -0.2, 0.2) * dx;
-            gz[j * (n + 1) + i] = z0 + j * dz + pt_uniform(r, -0.2, 0.2) * dz;
+            gx[j * (n + 1) + i] = x0 + i * dx + fx_uniform(r, -0.2, 0.2) * dx;
+            gz[j * (n + 1) + i] = z0 + j * dz + fx_uniform(r, -0.2, 0.2) * dz;
         }
     for (int j = 0; j < n; j++)
         for (int i = 0; i < n; i++) {
             int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
             int t[2][3];
-            if (pt_below(r, 2)) {
+            if (fx_below(r, 2)) {
                 int u[2][3] = { { a, b, c }, { a, c, d } };
                 memcpy(t, u, sizeof t);
             } else {
@@ -416,24 +416,24 @@ static void draw_ground_mesh(double y0, double x0, double x1, double z0,
 
 static void shared_edges_across_planes(void)
 {
-    long gid = pt_window(160, 120, 0);
-    pt_rng r;
+    long gid = fx_window(160, 120, 0);
+    fx_rng r;
     long bad = 0;
     /* Looking steeply down from 20 m at a jittered ground mesh that
      * reaches behind the eye: every ray hits it, so every pixel is drawn
      * exactly once though most shared edges cross a side plane and those
      * at the back cross the near and eye planes. */
-    pt_seed(&r, 21);
+    fx_seed(&r, 21);
     perspective(600, 160.0f / 120.0f, 0.5f, 1000.0f);
     lookat(0, 20, 0, 0, 0, -3.5f, 0);
-    pt_count_begin();
+    fx_count_begin();
     draw_ground_mesh(0, -300, 300, -300, 300, 60, &r);
     for (int y = 0; y < 120; y++)
         for (int x = 0; x < 160; x++)
-            if (pt_red(x, y) != 1) {
+            if (fx_red(x, y) != 1) {
                 if (bad < 4)
                     test_note("ground: pixel (%d,%d) drawn %d times", x, y,
-                              pt_red(x, y));
+                              fx_red(x, y));
                 bad++;
             }
     CHECK(bad == 0, "ground mesh: %ld pixels not drawn exactly once", bad);
@@ -448,15 +448,15 @@ static void shared_edges_across_planes(void)
         int j0 = (int)ceil(ylo - 0.5), j1 = (int)ceil(yhi - 0.5) - 1;
         bad = 0;
         perspective(600, 160.0f / 120.0f, 0.5f, 40.0f);
-        pt_count_begin();
+        fx_count_begin();
         draw_ground_mesh(-0.1, -50, 50, -60, 10, 35, &r);
         for (int y = 0; y < 120; y++)
             for (int x = 0; x < 160; x++) {
                 int want = y >= j0 && y <= j1;
-                if (pt_red(x, y) != want) {
+                if (fx_red(x, y) != want) {
                     if (bad < 4)
                         test_note("floor: pixel (%d,%d) drawn %d times, want "
-                                  "%d (rows %d..%d)", x, y, pt_red(x, y),
+                                  "%d (rows %d..%d)", x, y, fx_red(x, y),
                                   want, j0, j1);
                     bad++;
                 }
@@ -465,7 +465,7 @@ static void shared_edges_across_planes(void)
               bad);
         CHECK(j0 == 39 && j1 == 59, "test setup: rows %d..%d", j0, j1);
     }
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -597,23 +597,23 @@ static void clip_polygon_random(void)
      * and the area equal to that of polygon and square counted on a
      * 100 x 100 grid of sample points. */
     struct igl_clip_work work;
-    pt_rng r;
+    fx_rng r;
     long outside = 0, area_bad = 0, flipped = 0;
     memset(&work, 0, sizeof work);
-    pt_seed(&r, 22);
+    fx_seed(&r, 22);
     for (int k = 0; k < 100; k++) {
         enum { MAXN = 12 };
         struct igl_clip_vertex in[MAXN];
         double ang[MAXN], px[MAXN], py[MAXN];
-        int n = 3 + (int)pt_below(&r, MAXN - 3);
-        double cx = pt_uniform(&r, -1.5, 1.5), cy = pt_uniform(&r, -1.5, 1.5);
-        double rx = pt_uniform(&r, 0.2, 2), ry = pt_uniform(&r, 0.2, 2);
-        double w = pt_uniform(&r, 0.5, 4);
+        int n = 3 + (int)fx_below(&r, MAXN - 3);
+        double cx = fx_uniform(&r, -1.5, 1.5), cy = fx_uniform(&r, -1.5, 1.5);
+        double rx = fx_uniform(&r, 0.2, 2), ry = fx_uniform(&r, 0.2, 2);
+        double w = fx_uniform(&r, 0.5, 4);
         long m, hits = 0;
         const struct igl_clip_vertex *out;
         double a_ref, a_got;
         for (int i = 0; i < n; i++)
-            ang[i] = pt_uniform(&r, 0, 2 * PI);
+            ang[i] = fx_uniform(&r, 0, 2 * PI);
         for (int i = 1; i < n; i++)
             for (int j = i; j > 0 && ang[j - 1] > ang[j]; j--) {
                 double t = ang[j];
@@ -662,24 +662,24 @@ static void clip_shared_edge_bit_identical(void)
     /* Triangles (a, b, c) and (b, a, d) share a-b, which crosses x = w
      * and z = w; the clip points on it must be the same bits in both. */
     struct igl_clip_work w1, w2;
-    pt_rng r;
+    fx_rng r;
     long bad = 0;
     memset(&w1, 0, sizeof w1);
     memset(&w2, 0, sizeof w2);
-    pt_seed(&r, 23);
+    fx_seed(&r, 23);
     for (int k = 0; k < 500; k++) {
-        struct igl_clip_vertex a = cv(pt_uniform(&r, -0.9, 0.9),
-                                      pt_uniform(&r, -0.9, 0.9),
-                                      pt_uniform(&r, -0.9, 0.9), 1.0 + 1e-3 * k,
-                                      pt_uniform(&r, 0, 1));
+        struct igl_clip_vertex a = cv(fx_uniform(&r, -0.9, 0.9),
+                                      fx_uniform(&r, -0.9, 0.9),
+                                      fx_uniform(&r, -0.9, 0.9), 1.0 + 1e-3 * k,
+                                      fx_uniform(&r, 0, 1));
         /* b is outside x = w; in every other case far outside, where a
          * clip point computed from the outside end would be garbage */
-        double far = k & 1 ? pow(10, pt_uniform(&r, 3, 25)) : 1;
-        struct igl_clip_vertex b = cv(pt_uniform(&r, 1.3, 7.7) * far,
-                                      pt_uniform(&r, -3, 3) * far,
-                                      pt_uniform(&r, 1.1, 5.3) * far,
-                                      pt_uniform(&r, 0.3, 1.9) * far,
-                                      pt_uniform(&r, 0, 1));
+        double far = k & 1 ? pow(10, fx_uniform(&r, 3, 25)) : 1;
+        struct igl_clip_vertex b = cv(fx_uniform(&r, 1.3, 7.7) * far,
+                                      fx_uniform(&r, -3, 3) * far,
+                                      fx_uniform(&r, 1.1, 5.3) * far,
+                                      fx_uniform(&r, 0.3, 1.9) * far,
+                                      fx_uniform(&r, 0, 1));
         struct igl_clip_vertex c = cv(-0.3, 0.8, 0.1, 1, 0.3);
         struct igl_clip_vertex d = cv(0.2, -0.8, -0.2, 1, 0.7);
         struct igl_clip_vertex t1[3] = { a, b, c }, t2[3] = { b, a, d };

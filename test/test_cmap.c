@@ -13,7 +13,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,8 +28,8 @@ static long cmap_window(int w, int h)
 static unsigned stored(int x, int y)
 {
     int w, h;
-    pt_size(&w, &h);
-    return pt_pixels()[(size_t)y * w + x];
+    fx_size(&w, &h);
+    return fx_draw_pixels()[(size_t)y * w + x];
 }
 
 static void vert2(double x, double y)
@@ -56,15 +56,15 @@ static void mapcolor_recolours_drawing(void)
     color(20);
     rectfi(2, 2, 9, 9);
     CHECK(stored(5, 5) == 20, "the pixel stores index 20: %u", stored(5, 5));
-    CHECK(pt_rgba(5, 5) == 0xff1e140au, "shown through the map: %08x",
-          pt_rgba(5, 5));
+    CHECK(fx_rgba(5, 5) == 0xff1e140au, "shown through the map: %08x",
+          fx_rgba(5, 5));
     /* The classic colour-map animation: change the map, not the pixels. */
     mapcolor(20, 200, 100, 50);
     CHECK(stored(5, 5) == 20, "mapcolor leaves the index: %u", stored(5, 5));
-    CHECK(pt_rgba(5, 5) == 0xff3264c8u, "mapcolor after drawing recolours "
-          "it: %08x", pt_rgba(5, 5));
-    CHECK(pt_rgba(12, 12) == 0xff000000u, "index 0 stays black: %08x",
-          pt_rgba(12, 12));
+    CHECK(fx_rgba(5, 5) == 0xff3264c8u, "mapcolor after drawing recolours "
+          "it: %08x", fx_rgba(5, 5));
+    CHECK(fx_rgba(12, 12) == 0xff000000u, "index 0 stays black: %08x",
+          fx_rgba(12, 12));
     /* The written frame goes through the same map. */
     CHECK(system("mkdir -p build/test/out") == 0, "mkdir");
     CHECK(irisgl_save_frame(path) == 0, "frame written");
@@ -178,7 +178,7 @@ static void depthcue_maps_z(void)
 
 static void rgb_depthcue(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     unsigned v;
     cpack(0);
     clear();
@@ -188,7 +188,7 @@ static void rgb_depthcue(void)
     vert3(3, 3, 0.0);               /* halfway: half the max colour */
     endpoint();
     depthcue(FALSE);
-    v = pt_pixels()[3 * 8 + 3];
+    v = fx_draw_pixels()[3 * 8 + 3];
     CHECK((v & 0xffffff) == (25u << 16 | 50u << 8 | 100u),
           "RGB depth cue halfway: %06x", v & 0xffffff);
     winclose(gid);
@@ -209,12 +209,12 @@ static void multimap_and_setmap(void)
     mapcolor(5, 9, 8, 7);
     color(5);
     clear();
-    CHECK(pt_rgba(1, 1) == 0xff070809u, "index 5 through map 3: %08x",
-          pt_rgba(1, 1));
+    CHECK(fx_rgba(1, 1) == 0xff070809u, "index 5 through map 3: %08x",
+          fx_rgba(1, 1));
     setmap(0);
     /* Map 0 is the first 256 entries: entry 5 is MAGENTA. */
-    CHECK(pt_rgba(1, 1) == 0xffff00ffu, "index 5 through map 0: %08x",
-          pt_rgba(1, 1));
+    CHECK(fx_rgba(1, 1) == 0xffff00ffu, "index 5 through map 0: %08x",
+          fx_rgba(1, 1));
     setmap(3);
     getmcolors(4, 6, r, g, b);
     CHECK(r[1] == 9 && g[1] == 8 && b[1] == 7, "getmcolors reads map 3: "
@@ -230,7 +230,7 @@ static void multimap_and_setmap(void)
 
 static void gamma_ramp_applies_to_frames(void)
 {
-    long gid = pt_window(4, 4, 0);
+    long gid = fx_window(4, 4, 0);
     short ramp[256], id[256];
     for (int i = 0; i < 256; i++) {
         ramp[i] = (short)(255 - i);
@@ -239,12 +239,12 @@ static void gamma_ramp_applies_to_frames(void)
     cpack(0xff102040);
     clear();
     gammaramp(ramp, id, id);
-    CHECK(pt_rgba(0, 0) == 0xff1020bfu, "red through the inverted ramp: "
-          "%08x", pt_rgba(0, 0));
-    CHECK(pt_pixels()[0] == 0xff102040u, "the stored pixel is unchanged");
+    CHECK(fx_rgba(0, 0) == 0xff1020bfu, "red through the inverted ramp: "
+          "%08x", fx_rgba(0, 0));
+    CHECK(fx_draw_pixels()[0] == 0xff102040u, "the stored pixel is unchanged");
     gammaramp(id, id, id);
-    CHECK(pt_rgba(0, 0) == 0xff102040u, "identity ramp: %08x",
-          pt_rgba(0, 0));
+    CHECK(fx_rgba(0, 0) == 0xff102040u, "identity ramp: %08x",
+          fx_rgba(0, 0));
     winclose(gid);
 }
 
@@ -271,15 +271,15 @@ static void lighting_keeps_the_index(void)
     lmbind(LMODEL, 1);
     lmbind(LIGHT0, 1);
     color(33);
-    pt_warnings_start();
+    fx_warn_begin();
     n3f(n);                         /* a normal last: lit, in RGB mode */
     rectfi(1, 1, 4, 4);
     rectfi(1, 1, 4, 4);
-    pt_warnings_stop();
+    fx_warn_end();
     CHECK(stored(2, 2) == 33, "lit colour-map vertex keeps index 33: %u",
           stored(2, 2));
-    CHECK(pt_warnings_with("lmbind") == 1, "one warning:\n%s",
-          pt_warnings());
+    CHECK(fx_warn_find("lmbind") == 1, "one warning:\n%s",
+          fx_warn_text());
     lmbind(MATERIAL, 0);
     mmode(MSINGLE);
     winclose(gid);
@@ -289,21 +289,21 @@ static void bad_input_warns_once(void)
 {
     long gid = cmap_window(4, 4);
     short r[2], g[2], b[2];
-    pt_warnings_start();
+    fx_warn_begin();
     setmap(2);                      /* not in multimap mode */
     mapcolor(5000, 1, 2, 3);
     lshaderange(5000, 1, 0, 10);
     getmcolors(6, 2, r, g, b);
     gammaramp(NULL, NULL, NULL);
     RGBcolor(1, 2, 3);              /* RGB colour in colour-map mode */
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("setmap") == 1, "setmap warns once:\n%s",
-          pt_warnings());
-    CHECK(pt_warnings_with("mapcolor") == 1, "mapcolor warns once");
-    CHECK(pt_warnings_with("lshaderange") == 1, "lshaderange warns once");
-    CHECK(pt_warnings_with("getmcolors") == 1, "getmcolors warns once");
-    CHECK(pt_warnings_with("gammaramp") == 1, "gammaramp warns once");
-    CHECK(pt_warnings_with("RGBcolor") == 1, "RGBcolor warns once");
+    fx_warn_end();
+    CHECK(fx_warn_find("setmap") == 1, "setmap warns once:\n%s",
+          fx_warn_text());
+    CHECK(fx_warn_find("mapcolor") == 1, "mapcolor warns once");
+    CHECK(fx_warn_find("lshaderange") == 1, "lshaderange warns once");
+    CHECK(fx_warn_find("getmcolors") == 1, "getmcolors warns once");
+    CHECK(fx_warn_find("gammaramp") == 1, "gammaramp warns once");
+    CHECK(fx_warn_find("RGBcolor") == 1, "RGBcolor warns once");
     CHECK(getmap() == 0, "setmap ignored");
     winclose(gid);
 }

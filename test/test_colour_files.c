@@ -28,7 +28,7 @@ static char png_path[512], exr_path[512];
  * the window, on black; written as PNG and EXR. */
 static void render(void)
 {
-    const char *dir = fx_case_dir("colour_files", "frame");
+    const char *dir = test_case_dir("colour_files", "frame");
 
     snprintf(png_path, sizeof png_path, "%s/f.png", dir);
     snprintf(exr_path, sizeof exr_path, "%s/f.exr", dir);

@@ -13,7 +13,7 @@
 #include "base.h"
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 /* text read as object data and written back; malloc'd, or NULL. */
 static char *round_trip(const char *text, size_t len, size_t *outlen)
@@ -114,15 +114,15 @@ static void long_output_path_is_a_write_error(void)
     strcpy(pattern, "/nonexistent-igl/");
     memset(pattern + strlen(pattern), 'a', n);
     strcpy(pattern + 17 + n, "_%04d.png");
-    gid = pt_window(8, 8, 1);
-    pt_warnings_start();
+    gid = fx_window(8, 8, 1);
+    fx_warn_begin();
     irisgl_set_output(pattern);
     swapbuffers();
     irisgl_set_output(NULL);
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("malformed") == 0 &&
-          pt_warnings_with("cannot write /nonexistent-igl/aaaa") == 1,
-          "warnings: %.200s", pt_warnings());
+    fx_warn_end();
+    CHECK(fx_warn_find("malformed") == 0 &&
+          fx_warn_find("cannot write /nonexistent-igl/aaaa") == 1,
+          "warnings: %.200s", fx_warn_text());
     winclose(gid);
     free(pattern);
 }

@@ -162,7 +162,7 @@ static int child_cursor(void)
 
 static void no_desktop_runs_headless(void)
 {
-    const char *dir = fx_case_dir("display", "headless");
+    const char *dir = test_case_dir("display", "headless");
     char output[1100];
     const char *env[] = { "IRISGL_DISPLAY=window", "DISPLAY=",
                           "WAYLAND_DISPLAY=", "SDL_VIDEODRIVER=", output,
@@ -171,13 +171,13 @@ static void no_desktop_runs_headless(void)
     int rc;
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/f.png", dir);
     /* with no script, the qread after "ready" ends the program */
-    rc = fx_run_self("window", "", env, &out);
+    rc = test_run_self("window", "", env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out ? out : "");
-    CHECK(out && fx_count_lines(out, "irisgl: IRISGL_DISPLAY: ") == 1 &&
+    CHECK(out && test_count_lines(out, "irisgl: IRISGL_DISPLAY: ") == 1 &&
           strstr(out, "running headless"), "one warning: %s",
           out ? out : "");
-    CHECK(strcmp(fx_listing(dir), "f.png") == 0, "frame not written: %s",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f.png") == 0, "frame not written: %s",
+          test_listing(dir));
     free(out);
 }
 
@@ -185,7 +185,7 @@ static void no_desktop_runs_headless(void)
  * it; "headless" is silent.  Both run headless, the frame written. */
 static void unknown_display_value_warns(void)
 {
-    const char *dir = fx_case_dir("display", "unknown");
+    const char *dir = test_case_dir("display", "unknown");
     char output[1100];
     const char *bad[] = { "IRISGL_DISPLAY=windwo", output, "IRISGL_EVENTS=",
                           NULL };
@@ -193,19 +193,19 @@ static void unknown_display_value_warns(void)
                             "IRISGL_EVENTS=", NULL };
     char *out = NULL;
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/f.png", dir);
-    CHECK(fx_run_self("window", "", bad, &out) == 0, "child: %s",
+    CHECK(test_run_self("window", "", bad, &out) == 0, "child: %s",
           out ? out : "");
-    CHECK(out && fx_count_lines(out, "irisgl: IRISGL_DISPLAY: 'windwo' is "
+    CHECK(out && test_count_lines(out, "irisgl: IRISGL_DISPLAY: 'windwo' is "
                                      "not 'window' or 'headless'") == 1,
           "one warning naming the value: %s", out ? out : "");
     free(out);
     out = NULL;
-    CHECK(fx_run_self("window", "", quiet, &out) == 0, "child: %s",
+    CHECK(test_run_self("window", "", quiet, &out) == 0, "child: %s",
           out ? out : "");
     CHECK(out && !strstr(out, "IRISGL_DISPLAY"), "headless is silent: %s",
           out);
-    CHECK(strcmp(fx_listing(dir), "f.png") == 0, "frame not written: %s",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f.png") == 0, "frame not written: %s",
+          test_listing(dir));
     free(out);
 }
 
@@ -421,7 +421,7 @@ static const char *xvfb_skip_reason(void)
             snprintf(why, sizeof why, "%s is not installed", need[i]);
             return why;
         }
-    fx_run_self("window", "", env, &probe);
+    test_run_self("window", "", env, &probe);
     no_sdl = probe && strstr(probe, "built without SDL2");
     free(probe);
     if (no_sdl)
@@ -498,7 +498,7 @@ static FILE *spawn_ready(const char *mode, const char *dir, pid_t *prog)
 
 static void live_window_under_xvfb(void)
 {
-    const char *dir = fx_case_dir("display", "xvfb");
+    const char *dir = test_case_dir("display", "xvfb");
     char line[128] = "", cmd[256];
     FILE *from;
     pid_t prog;
@@ -621,7 +621,7 @@ static long menu_pick(FILE *from, const char *dir, const char *moves,
  * 20 pixels (docs/design.md), so alpha is 20 below, beta 40 ... */
 static void dopup_picks_with_the_mouse(void)
 {
-    const char *dir = fx_case_dir("display", "menu");
+    const char *dir = test_case_dir("display", "menu");
     char cmd[256];
     FILE *from = NULL;
     unsigned long under = 0;
@@ -698,7 +698,7 @@ static long cursor_settles(const char *dir, int x, int y, uint32_t bgr)
  * pixel. */
 static void cursor_drawn_at_the_pointer(void)
 {
-    const char *dir = fx_case_dir("display", "cursor");
+    const char *dir = test_case_dir("display", "cursor");
     char line[128] = "", cmd[256];
     FILE *from = NULL;
     unsigned long under = 0;
@@ -786,7 +786,7 @@ static void irisrender_window_under_xvfb(void)
  * and writes every frame (Xlib alone would end the process). */
 static void display_lost_mid_run(void)
 {
-    const char *dir = fx_case_dir("display", "lost");
+    const char *dir = test_case_dir("display", "lost");
     char name[32], line[128] = "", out[1200], err[1200], *text;
     pid_t server = start_xvfb(name, sizeof name), prog;
     int status;
@@ -857,7 +857,7 @@ static void timers_tick_at_retraces_under_xvfb(void)
     double took = 0;
     FILE *from;
     pid_t prog;
-    if (!(from = spawn_ready("timer", fx_case_dir("display", "timer"),
+    if (!(from = spawn_ready("timer", test_case_dir("display", "timer"),
                              &prog)))
         return;
     /* 20 events 6 retraces apart: 2 s, never less (the first comes 6

@@ -42,8 +42,8 @@ static int child_main(const char *mode, const char *dir)
 /* Runs a child; its exit status, output in *out. */
 static int child(const char *mode, const char *const *env, char **out)
 {
-    const char *dir = fx_case_dir("env", mode);
-    return fx_run_self(mode, dir, env, out);
+    const char *dir = test_case_dir("env", mode);
+    return test_run_self(mode, dir, env, out);
 }
 
 static const char notice[] = "irisgl: exit: 3 frames drawn but not written";
@@ -54,7 +54,7 @@ static void drawing_without_output_gets_one_notice(void)
     char *out = NULL;
     int rc = child("draw3", env, &out);
     CHECK(rc == 0, "exit %d", rc);
-    CHECK(fx_count_lines(out, notice) == 1, "want one '%s' line, got: %s",
+    CHECK(test_count_lines(out, notice) == 1, "want one '%s' line, got: %s",
           notice, out);
     CHECK(strstr(out, "IRISGL_OUTPUT=frame%04d.png") != NULL &&
               strstr(out, "IRISGL_QUIET=1") != NULL,
@@ -95,7 +95,7 @@ static void one_warning(const char *setting, const char *want)
 
     snprintf(name, sizeof name, "irisgl: %.*s: ", (int)n, setting);
     child("draw3", env, &out);
-    CHECK(fx_count_lines(out, name) == 1 && strstr(out, want) != NULL,
+    CHECK(test_count_lines(out, name) == 1 && strstr(out, want) != NULL,
           "%s: want one '%s...%s' line, got: %s", setting, name, want, out);
     free(out);
 }
@@ -115,7 +115,7 @@ static void malformed_output_is_not_also_a_notice(void)
     const char *env[] = {"IRISGL_OUTPUT=frame.jpg", "IRISGL_QUIET=", NULL};
     char *out = NULL;
     child("draw3", env, &out);
-    CHECK(fx_count_lines(out, "irisgl:") == 1, "want only the warning: %s",
+    CHECK(test_count_lines(out, "irisgl:") == 1, "want only the warning: %s",
           out);
     free(out);
 }

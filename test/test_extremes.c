@@ -15,7 +15,7 @@
 
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 /* prefposition(3G) with corners whose difference overflows a long: the
  * size is refused, no window is made. */
@@ -30,16 +30,16 @@ static void prefposition_extremes_refused(void)
 
     for (size_t i = 0; i < sizeof corners / sizeof corners[0]; i++) {
         long gid, before = irisgl_warning_count();
-        pt_warnings_start();
+        fx_warn_begin();
         prefposition(corners[i][0], corners[i][1], corners[i][2],
                      corners[i][3]);
         gid = winopen("extreme");
-        pt_warnings_stop();
+        fx_warn_end();
         CHECK(gid == -1, "case %zu: winopen gave %ld, want -1", i, gid);
         /* printed once per kind, counted every time */
         CHECK(irisgl_warning_count() - before == 1 &&
-              (i > 0 || pt_warnings_with("winopen: window size") == 1),
-              "case %zu: warnings '%s'", i, pt_warnings());
+              (i > 0 || fx_warn_find("winopen: window size") == 1),
+              "case %zu: warnings '%s'", i, fx_warn_text());
         if (gid > 0)
             winclose(gid);
     }
@@ -66,24 +66,24 @@ static void prefposition_far_corner_keeps_size(void)
 static void colorf_out_of_range(void)
 {
     static const float bad[] = {INFINITY, 1e30f, 3e9f, NAN};
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
 
     cmode();
     gconfig();
     colorf(6.4f);
     CHECK(getcolor() == 6, "colorf(6.4): index %ld", getcolor());
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        pt_warnings_start();
+        fx_warn_begin();
         colorf(bad[i]);
-        pt_warnings_stop();
+        fx_warn_end();
         CHECK(getcolor() == 6, "colorf(%g) changed the index to %ld",
               (double)bad[i], getcolor());
-        CHECK(pt_warnings_with("colorf: index") <= 1,
-              "colorf(%g): '%s'", (double)bad[i], pt_warnings());
+        CHECK(fx_warn_find("colorf: index") <= 1,
+              "colorf(%g): '%s'", (double)bad[i], fx_warn_text());
     }
-    pt_warnings_start();
+    fx_warn_begin();
     colorf(INFINITY);
-    pt_warnings_stop();
+    fx_warn_end();
     colorf(-INFINITY);
     CHECK(getcolor() == 0, "colorf(-inf): index %ld", getcolor());
     winclose(gid);
@@ -93,7 +93,7 @@ static void colorf_out_of_range(void)
  * float): clamped to 0..255. */
 static void rgb_query_clamps(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     float huge[3] = {1e30f, -INFINITY, INFINITY};
     short r = -1, g = -1, b = -1;
 
@@ -110,20 +110,20 @@ static void lmdef_extreme_tokens(void)
 {
     static const float tokens[] = {-3.4e38f, 3.4e38f, 2147483648.0f,
                                    -2147483904.0f};
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
 
     for (size_t i = 0; i < sizeof tokens / sizeof tokens[0]; i++) {
         float props[] = {DIFFUSE, 0.5f, 0.5f, 0.5f, tokens[i], 1.0f,
                          LMNULL};
         char want[64];
         long before = irisgl_warning_count();
-        pt_warnings_start();
+        fx_warn_begin();
         lmdef(DEFMATERIAL, 7, 0, props);
-        pt_warnings_stop();
+        fx_warn_end();
         snprintf(want, sizeof want, "token %g is not a", (double)tokens[i]);
         CHECK(irisgl_warning_count() - before == 1 &&
-              (i > 0 || pt_warnings_with(want) == 1),
-              "token %g: warnings '%s'", (double)tokens[i], pt_warnings());
+              (i > 0 || fx_warn_find(want) == 1),
+              "token %g: warnings '%s'", (double)tokens[i], fx_warn_text());
     }
     winclose(gid);
 }

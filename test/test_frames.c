@@ -119,17 +119,17 @@ static const char *in_dir(const char *dir, const char *name)
 static void expect_frames(const char *mode, const char *pattern,
                           const char *limit, const char *files, int nfiles)
 {
-    const char *dir = fx_case_dir("frames", mode);
+    const char *dir = test_case_dir("frames", mode);
     char output[1100];
     const char *env[] = { output, "IRISGL_FRAMES=", "IRISGL_EVENTS=",
                           "IRISGL_SECONDS=", limit, NULL };
     char *out = NULL;
     int rc;
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/%s", dir, pattern);
-    rc = fx_run_self(mode, "", env, &out);
+    rc = test_run_self(mode, "", env, &out);
     CHECK(rc == 0, "%s: child exited %d: %s", mode, rc, out ? out : "");
-    CHECK(strcmp(fx_listing(dir), files) == 0, "%s: files: %s", mode,
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), files) == 0, "%s: files: %s", mode,
+          test_listing(dir));
     for (long i = 0; i < nfiles; i++) {
         char name[16];
         snprintf(name, sizeof name, pattern, (int)i);
@@ -154,7 +154,7 @@ static void gflush_loop_ends_under_irisgl_frames(void)
 
 static void irisgl_seconds_ends_a_program_without_frames(void)
 {
-    const char *dir = fx_case_dir("frames", "no-boundary");
+    const char *dir = test_case_dir("frames", "no-boundary");
     char output[1100];
     const char *env[] = { output, "IRISGL_SECONDS=0.3", "IRISGL_FRAMES=",
                           "IRISGL_EVENTS=", NULL };
@@ -162,7 +162,7 @@ static void irisgl_seconds_ends_a_program_without_frames(void)
     unsigned long c;
     int rc;
     snprintf(output, sizeof output, "IRISGL_OUTPUT=%s/n.png", dir);
-    rc = fx_run_self("no-boundary", "", env, &out);
+    rc = test_run_self("no-boundary", "", env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out ? out : "");
     c = png_colour(in_dir(dir, "n.png"));
     CHECK(c != 1, "n.png missing or not one colour");
@@ -226,7 +226,7 @@ static int kill_and_wait(pid_t pid, int sig)
 /* A clear loop killed by sig after its first frames are on disk. */
 static void signal_mid_loop(int sig, const char *name)
 {
-    const char *dir = fx_case_dir("frames", name);
+    const char *dir = test_case_dir("frames", name);
     int fd, status = 0;
     pid_t pid = start_child("clear-loop", dir, "f.png", &fd);
     unsigned long c;
@@ -242,8 +242,8 @@ static void signal_mid_loop(int sig, const char *name)
     close(fd);
     CHECK(WIFSIGNALED(status) && WTERMSIG(status) == sig,
           "the child did not die of signal %d (status %#x)", sig, status);
-    CHECK(strcmp(fx_listing(dir), "f.png") == 0,
-          "files left: '%s' (a temporary, or no frame)", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f.png") == 0,
+          "files left: '%s' (a temporary, or no frame)", test_listing(dir));
     c = png_colour(in_dir(dir, "f.png"));
     for (long i = 0; i < 64; i++)      /* the colours repeat every 64 */
         complete |= c == (frame_colour(i) & 0xffffff);
@@ -262,7 +262,7 @@ static void sigint_mid_loop_leaves_the_last_complete_frame(void)
 
 static void sigterm_writes_the_picture_of_a_sleeping_program(void)
 {
-    const char *dir = fx_case_dir("frames", "sigterm-sleep");
+    const char *dir = test_case_dir("frames", "sigterm-sleep");
     int fd, status = 0;
     char buf[16] = "";
     pid_t pid = start_child("draw-and-sleep", dir, "s.png", &fd);
@@ -281,8 +281,8 @@ static void sigterm_writes_the_picture_of_a_sleeping_program(void)
     CHECK(png_colour(in_dir(dir, "s.png")) == (frame_colour(3) & 0xffffff),
           "s.png is %06lx, want the picture %06lx",
           png_colour(in_dir(dir, "s.png")), frame_colour(3) & 0xffffff);
-    CHECK(strcmp(fx_listing(dir), "s.png") == 0, "files left: '%s'",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "s.png") == 0, "files left: '%s'",
+          test_listing(dir));
 }
 
 int main(int argc, char **argv)

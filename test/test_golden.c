@@ -10,7 +10,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -50,14 +50,14 @@ static void same_at_every_thread_count(const char *name, int w, int h)
         return;
     if (!firsts[i].name) {
         firsts[i].name = name;
-        firsts[i].px = pt_copy_pixels();
-        firsts[i].z = pt_copy_z();
+        firsts[i].px = fx_copy_pixels();
+        firsts[i].z = fx_copy_z();
         return;
     }
-    CHECK(firsts[i].px && memcmp(firsts[i].px, pt_pixels(),
+    CHECK(firsts[i].px && memcmp(firsts[i].px, fx_draw_pixels(),
                                  n * sizeof *firsts[i].px) == 0,
           "%s: colour at %d threads differs from 1 thread", name, threads_now);
-    CHECK(firsts[i].z && memcmp(firsts[i].z, pt_zbuf(),
+    CHECK(firsts[i].z && memcmp(firsts[i].z, fx_zbuf(),
                                 n * sizeof *firsts[i].z) == 0,
           "%s: z at %d threads differs from 1 thread", name, threads_now);
 }
@@ -67,14 +67,14 @@ static void golden(const char *name, int tol)
     int w, h;
     char path[256];
     long drawn = 0;
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     same_at_every_thread_count(name, w, h);
     for (long i = 0; i < (long)w * h; i++)
-        drawn += (pt_pixels()[i] & 0xffffff) != 0;
+        drawn += (fx_draw_pixels()[i] & 0xffffff) != 0;
     CHECK(drawn > (long)w * h / 20, "%s: the picture is nearly empty (%ld)",
           name, drawn);
     snprintf(path, sizeof path, "test/golden/%s.png", name);
-    CHECK(test_compare_golden(path, pt_pixels(), w, h, tol),
+    CHECK(test_compare_golden(path, fx_draw_pixels(), w, h, tol),
           "%s differs from its golden image", name);
 }
 
@@ -129,7 +129,7 @@ static void view(int w, int h)
  * viewed by view(). */
 static long lit_scene(int w, int h, unsigned long background)
 {
-    long gid = pt_window(w, h, 0);
+    long gid = fx_window(w, h, 0);
     cpack(background);
     clear();
     zbuffer(TRUE);
@@ -163,7 +163,7 @@ static void flat_vs_gouraud(void)
 
 static void intersecting_pair(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     cpack(0xff302020);
     clear();
     zbuffer(TRUE);
@@ -209,7 +209,7 @@ static void intersecting_pair(void)
 
 static void concave_polygons(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     const double L[6][2] = { { 8, 8 }, { 56, 8 }, { 56, 22 }, { 22, 22 },
                              { 22, 56 }, { 8, 56 } };
     cpack(0xff000000);
@@ -260,7 +260,7 @@ static void concave_polygons(void)
 
 static void lines(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     cpack(0xff101010);
     clear();
     shademodel(GOURAUD);

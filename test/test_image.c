@@ -56,8 +56,8 @@ static const char *join(const char *dir, const char *name)
 
 /* The case's directory holds exactly want (sorted, space separated). */
 #define CHECK_DIR_HOLDS(dir, want)                                         \
-    CHECK(strcmp(fx_listing(dir), (want)) == 0, "directory holds: %s",     \
-          fx_listing(dir))
+    CHECK(strcmp(test_listing(dir), (want)) == 0, "directory holds: %s",     \
+          test_listing(dir))
 
 /* A deterministic test pattern: every channel varies with x and y, so a
  * flip, a transpose or a channel swap all show.  Alpha is set too. */
@@ -531,15 +531,15 @@ static void unwritable_paths_fail_cleanly(void)
     mkdir(join(d, "isdir.png"), 0777);
     expect_errno(join(d, "isdir.png"), &img, EISDIR);
     CHECK_DIR_HOLDS(d, "isdir.png plain");
-    CHECK(strcmp(fx_listing(join(d, "isdir.png")), "") == 0,
-          "isdir.png holds: %s", fx_listing(join(d, "isdir.png")));
+    CHECK(strcmp(test_listing(join(d, "isdir.png")), "") == 0,
+          "isdir.png holds: %s", test_listing(join(d, "isdir.png")));
 
     /* A read-only directory (root ignores the mode, so only as a user). */
     if (geteuid() != 0) {
         mkdir(join(d, "ro"), 0555);
         expect_errno(join(d, "ro/x.exr"), &img, EACCES);
-        CHECK(strcmp(fx_listing(join(d, "ro")), "") == 0, "ro holds: %s",
-              fx_listing(join(d, "ro")));
+        CHECK(strcmp(test_listing(join(d, "ro")), "") == 0, "ro holds: %s",
+              test_listing(join(d, "ro")));
         chmod(join(d, "ro"), 0755);
     } else {
         test_note("running as root: read-only directory case skipped");

@@ -35,7 +35,7 @@ static const char *last_dir;
  * fresh directory (last_dir) where the child writes its frames. */
 static int run_script(const char *mode, const char *text, char **out)
 {
-    const char *dir = last_dir = fx_case_dir("input", mode);
+    const char *dir = last_dir = test_case_dir("input", mode);
     static char env_events[1100], env_output[1100];
     const char *env[] = { env_events, env_output, "IRISGL_FRAMES=",
                           "IRISGL_SECONDS=", NULL };
@@ -47,7 +47,7 @@ static int run_script(const char *mode, const char *text, char **out)
     snprintf(env_events, sizeof env_events, "IRISGL_EVENTS=%s",
              script_path(dir));
     snprintf(env_output, sizeof env_output, "IRISGL_OUTPUT=%s/f.png", dir);
-    return fx_run_self(mode, dir, env, out);
+    return test_run_self(mode, dir, env, out);
 }
 
 /* ---- the child programs -------------------------------------------- */
@@ -258,7 +258,7 @@ static void menu_choices_come_back_from_dopup(void)
     CHECK(rc == 0, "child exited %d: %s", rc, out ? out : "");
     CHECK(out && strstr(out, want), "dopup results:\n%s\nwant: %s",
           out ? out : "", want);
-    CHECK(out && fx_count_lines(out, "item 9 of menu") == 1,
+    CHECK(out && test_count_lines(out, "item 9 of menu") == 1,
           "no warning for a missing item: %s", out ? out : "");
     free(out);
 }
@@ -318,8 +318,8 @@ static void malformed_scripts_stop_before_drawing(void)
         int rc = run_script("draw", cases[i].text, &out);
         snprintf(want, sizeof want, "irisgl: %s%s%s", script_path(last_dir),
                  cases[i].line, cases[i].msg);
-        CHECK(strcmp(fx_listing(last_dir), "events.txt") == 0,
-              "case %zu: files written: %s", i, fx_listing(last_dir));
+        CHECK(strcmp(test_listing(last_dir), "events.txt") == 0,
+              "case %zu: files written: %s", i, test_listing(last_dir));
         CHECK(rc == 2, "case %zu: exit %d, want 2", i, rc);
         CHECK(out && strncmp(out, want, strlen(want)) == 0,
               "case %zu: got '%s', want '%s...'", i, out ? out : "", want);
@@ -330,7 +330,7 @@ static void malformed_scripts_stop_before_drawing(void)
     {
         const char *env[] = { "IRISGL_EVENTS=/nonexistent/events.txt", NULL };
         char *out = NULL;
-        int rc = fx_run_self("draw", "", env, &out);
+        int rc = test_run_self("draw", "", env, &out);
         CHECK(rc == 2 && out && strstr(out, "irisgl: IRISGL_EVENTS: cannot "
                                        "open '/nonexistent/events.txt'"),
               "missing script: rc %d %s", rc, out ? out : "");
@@ -342,8 +342,8 @@ static void malformed_scripts_stop_before_drawing(void)
         int rc = run_script("draw", "# nothing but a comment\n\n", &out);
         CHECK(rc == 0 && out && strstr(out, "drew"), "good script: rc %d %s",
               rc, out ? out : "");
-        CHECK(strcmp(fx_listing(last_dir), "events.txt f.png") == 0,
-              "good script: files %s", fx_listing(last_dir));
+        CHECK(strcmp(test_listing(last_dir), "events.txt f.png") == 0,
+              "good script: files %s", test_listing(last_dir));
         free(out);
     }
 }

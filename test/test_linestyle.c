@@ -12,7 +12,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <stdint.h>
 
@@ -32,13 +32,13 @@ static void blank(void)
 static int lit(int x, int y)
 {
     int w, h;
-    pt_size(&w, &h);
-    return pt_pixels()[(size_t)y * w + x] != 0;
+    fx_size(&w, &h);
+    return fx_draw_pixels()[(size_t)y * w + x] != 0;
 }
 
 static void dashed_lines(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     long count = 0, want = 0, bad = 0;
     deflinestyle(1, 0x00ff);
     setlinestyle(1);
@@ -100,7 +100,7 @@ static void two_segments(void)
 
 static void continuity_and_backup(void)
 {
-    long gid = pt_window(64, 16, 0);
+    long gid = fx_window(64, 16, 0);
     long bad = 0;
     deflinestyle(5, 0x0707);        /* 3 on, 5 off, twice */
     setlinestyle(5);
@@ -141,7 +141,7 @@ static void continuity_and_backup(void)
 
 static void point_sizes(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     long n = 0;
     blank();
     pntsize(3);
@@ -155,13 +155,13 @@ static void point_sizes(void)
     blank();
     pnt2i(9, 9);
     CHECK(lit(9, 9) && !lit(10, 9), "pntsizef(1.2) is one pixel");
-    pt_warnings_start();
+    fx_warn_begin();
     pntsize(0);
     pntsizef(-3.0f);
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("pntsize:") == 1 &&
-              pt_warnings_with("pntsizef") == 1,
-          "bad sizes warn:\n%s", pt_warnings());
+    fx_warn_end();
+    CHECK(fx_warn_find("pntsize:") == 1 &&
+              fx_warn_find("pntsizef") == 1,
+          "bad sizes warn:\n%s", fx_warn_text());
     winclose(gid);
 }
 
@@ -194,7 +194,7 @@ static void check_pattern(short n, short size, const unsigned short *rows)
 
 static void stippled_rects(void)
 {
-    long gid = pt_window(140, 140, 0);
+    long gid = fx_window(140, 140, 0);
     Pattern16 p16;
     Pattern32 p32;
     Pattern64 p64;
@@ -236,7 +236,7 @@ static void stippled_rects(void)
 
 static void widths_and_smoothing(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     linewidthf(3.4f);
     CHECK(getlwidth() == 3, "linewidthf(3.4) draws 3 wide: %ld",
           getlwidth());
@@ -246,16 +246,16 @@ static void widths_and_smoothing(void)
     CHECK(lit(5, 7) && lit(5, 8) && lit(5, 9) && !lit(5, 10) && !lit(5, 6),
           "three rows");
     linewidth(1);
-    pt_warnings_start();
+    fx_warn_begin();
     linesmooth(SML_ON);
     pntsmooth(SMP_ON);
     polysmooth(PYSM_ON);
     linesmooth(SML_ON);
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("linesmooth") == 1 &&
-              pt_warnings_with("pntsmooth") == 1 &&
-              pt_warnings_with("polysmooth") == 1,
-          "one warning each:\n%s", pt_warnings());
+    fx_warn_end();
+    CHECK(fx_warn_find("linesmooth") == 1 &&
+              fx_warn_find("pntsmooth") == 1 &&
+              fx_warn_find("polysmooth") == 1,
+          "one warning each:\n%s", fx_warn_text());
     CHECK(getgdesc(GD_LINESMOOTH_RGB) == 0 && getgdesc(GD_LINESMOOTH_CMODE) == 0
               && getgdesc(GD_PNTSMOOTH_RGB) == 0 &&
               getgdesc(GD_POLYSMOOTH) == 0,
@@ -267,7 +267,7 @@ static void widths_and_smoothing(void)
 
 static void recorded_in_objects(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     deflinestyle(4, 0x0f0f);
     makeobj(10);
     setlinestyle(4);
@@ -283,8 +283,8 @@ static void recorded_in_objects(void)
     clear();
     cpack(0x00ff0000u);
     pnt2i(1, 1);                    /* XOR from the object */
-    CHECK(pt_pixels()[16 + 1] == 0x00ffff00u, "logicop replayed: %08x",
-          pt_pixels()[16 + 1]);
+    CHECK(fx_draw_pixels()[16 + 1] == 0x00ffff00u, "logicop replayed: %08x",
+          fx_draw_pixels()[16 + 1]);
     logicop(LO_SRC);
     setlinestyle(0);
     lsrepeat(1);
@@ -294,9 +294,9 @@ static void recorded_in_objects(void)
 
 static void bad_styles_warn_once(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     unsigned short rows[16] = { 0 };
-    pt_warnings_start();
+    fx_warn_begin();
     deflinestyle(0, 0x1234);        /* style 0 is fixed */
     setlinestyle(99);               /* never defined */
     lsrepeat(0);
@@ -305,14 +305,14 @@ static void bad_styles_warn_once(void)
     defpattern(5, 20, rows);        /* not 16, 32, 64 */
     setpattern(77);
     linewidthf(0.2f);
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("deflinestyle") == 1, "deflinestyle:\n%s",
-          pt_warnings());
-    CHECK(pt_warnings_with("setlinestyle") == 1, "setlinestyle");
-    CHECK(pt_warnings_with("lsrepeat") == 1, "lsrepeat: one kind");
-    CHECK(pt_warnings_with("defpattern") == 2, "defpattern: index and size");
-    CHECK(pt_warnings_with("setpattern") == 1, "setpattern");
-    CHECK(pt_warnings_with("linewidthf") == 1, "linewidthf");
+    fx_warn_end();
+    CHECK(fx_warn_find("deflinestyle") == 1, "deflinestyle:\n%s",
+          fx_warn_text());
+    CHECK(fx_warn_find("setlinestyle") == 1, "setlinestyle");
+    CHECK(fx_warn_find("lsrepeat") == 1, "lsrepeat: one kind");
+    CHECK(fx_warn_find("defpattern") == 2, "defpattern: index and size");
+    CHECK(fx_warn_find("setpattern") == 1, "setpattern");
+    CHECK(fx_warn_find("linewidthf") == 1, "linewidthf");
     CHECK(getlstyle() == 0 && getlsrepeat() == 1 && getpattern() == 0 &&
               getlwidth() == 1,
           "state unchanged");

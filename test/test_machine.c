@@ -13,7 +13,6 @@
  */
 #include "glfix.h"
 #include "harness.h"
-#include "pixtest.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -130,9 +129,9 @@ static void programs_draw_with_the_map_unchanged(void)
     clear();
     color(16 + 8);
     rectfi(0, 0, 3, 3);
-    CHECK(pt_rgba(1, 1) == 0xff808080u, "index 24 shows %08x, want 128 grey",
-          pt_rgba(1, 1));
-    CHECK(pt_rgba(6, 6) == 0xff000000u, "index 0 shows %08x", pt_rgba(6, 6));
+    CHECK(fx_rgba(1, 1) == 0xff808080u, "index 24 shows %08x, want 128 grey",
+          fx_rgba(1, 1));
+    CHECK(fx_rgba(6, 6) == 0xff000000u, "index 0 shows %08x", fx_rgba(6, 6));
     winclose(gid);
 }
 
@@ -242,7 +241,7 @@ static int child_waits(void)
 
 static void qread_waits_for_the_timer(void)
 {
-    const char *dir = fx_case_dir("machine", "timer_wait");
+    const char *dir = test_case_dir("machine", "timer_wait");
     char script[512], envs[600], *out = NULL;
     FILE *f;
     snprintf(script, sizeof script, "%s/events.txt", dir);
@@ -254,7 +253,7 @@ static void qread_waits_for_the_timer(void)
     fclose(f);
     snprintf(envs, sizeof envs, "IRISGL_EVENTS=%s", script);
     const char *env[] = { envs, "IRISGL_QUIET=1", NULL };
-    int st = fx_run_self("waits", "", env, &out);
+    int st = test_run_self("waits", "", env, &out);
     char want[200];
     snprintf(want, sizeof want, "event %d 0\nevent %d 1\nevent %d 0\n"
              "event %d 0\n", TIMER0, LEFTMOUSE, TIMER0, TIMER0);
@@ -375,8 +374,8 @@ static void shaderange_is_in_setdepth_units(void)
     v3f(far);
     endpoint();
     depthcue(FALSE);
-    pt_size(&w, &h);
-    px = pt_pixels();
+    fx_size(&w, &h);
+    px = fx_draw_pixels();
     unsigned a = px[w + 2], b = px[w + 7], c = px[w + 12];
     CHECK(a == 63, "near point: index %u, want highindex 63", a);
     CHECK(b == 47 || b == 48, "middle point: index %u, want 47.5", b);

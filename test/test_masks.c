@@ -10,7 +10,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <stdint.h>
 
@@ -23,8 +23,8 @@ static long cmap_window(int w, int h)
 static uint32_t stored(int x, int y)
 {
     int w, h;
-    pt_size(&w, &h);
-    return pt_pixels()[(size_t)y * w + x];
+    fx_size(&w, &h);
+    return fx_draw_pixels()[(size_t)y * w + x];
 }
 
 /* The result of opcode op on every bit of s and d, from the table. */
@@ -88,7 +88,7 @@ static void writemask_bit_by_bit(void)
 
 static void rgb_write_masks(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     short r, g, b;
     cpack(0x11223344);
     clear();
@@ -149,7 +149,7 @@ static void logic_ops_colour_map(void)
 
 static void logic_ops_rgb(void)
 {
-    long gid = pt_window(20, 4, 0);
+    long gid = fx_window(20, 4, 0);
     const uint32_t s = 0xc3a55a3cu, d = 0x96e1f00fu;
     for (int op = 0; op < 16; op++) {
         logicop(LO_SRC);
@@ -167,7 +167,7 @@ static void logic_ops_rgb(void)
 
 static void logicop_and_blending_exclude(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     cpack(0x80808080u);
     clear();
     blendfunction(BF_ONE, BF_ONE);
@@ -187,23 +187,23 @@ static void logicop_and_blending_exclude(void)
 static void bad_masks_warn_once(void)
 {
     long gid = cmap_window(4, 4), rgb;
-    pt_warnings_start();
+    fx_warn_begin();
     writemask(0x1fff);              /* 13 bits: wider than 12 planes */
     wmpack(0xff);                   /* packed RGB in colour-map mode */
     RGBwritemask(1, 2, 3);
     logicop(0x13);                  /* only the low 4 bits count */
     CHECK(getwritemask() == 0xfff, "extra bits dropped: %lx", getwritemask());
     logicop(LO_SRC);
-    rgb = pt_window(4, 4, 0);
+    rgb = fx_window(4, 4, 0);
     writemask(0xf);                 /* index mask in RGB mode */
     RGBwritemask(0x1ff, 0, 0);      /* 9 bits */
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("irisgl: writemask:") == 2, "writemask warns twice (too "
-          "wide; RGB mode):\n%s", pt_warnings());
-    CHECK(pt_warnings_with("wmpack") == 1, "wmpack warns once");
-    CHECK(pt_warnings_with("irisgl: RGBwritemask:") == 2, "RGBwritemask warns in "
-          "colour-map mode and for 9 bits:\n%s", pt_warnings());
-    CHECK(pt_warnings_with("logicop") == 1, "logicop warns once");
+    fx_warn_end();
+    CHECK(fx_warn_find("irisgl: writemask:") == 2, "writemask warns twice (too "
+          "wide; RGB mode):\n%s", fx_warn_text());
+    CHECK(fx_warn_find("wmpack") == 1, "wmpack warns once");
+    CHECK(fx_warn_find("irisgl: RGBwritemask:") == 2, "RGBwritemask warns in "
+          "colour-map mode and for 9 bits:\n%s", fx_warn_text());
+    CHECK(fx_warn_find("logicop") == 1, "logicop warns once");
     winclose(rgb);
     winclose(gid);
 }

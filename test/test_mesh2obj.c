@@ -759,7 +759,7 @@ static void scene_places_digitized_model(void)
 
 int main(void)
 {
-    dir = fx_case_dir("mesh2obj", "all");
+    dir = test_case_dir("mesh2obj", "all");
     if (run("--help", NULL) != 0) {
         /* built without the importer (make deps installs it) */
         printf("not ok - mesh2obj is built with assimp and meshoptimizer\n");

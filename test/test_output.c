@@ -198,14 +198,14 @@ static int child_main(const char *mode, const char *dir)
 
 static void doublebuffer_writes_each_swap(void)
 {
-    const char *dir = fx_case_dir("output", "double");
+    const char *dir = test_case_dir("output", "double");
     const char *env[] = { output_env(dir, "f%04d.png"), "IRISGL_FRAMES=",
                           NULL };
     char *out = NULL;
-    int rc = fx_run_self("double3", dir, env, &out);
+    int rc = test_run_self("double3", dir, env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "f0000.png f0001.png f0002.png") == 0,
-          "files: '%s', want f0000.png f0001.png f0002.png", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f0000.png f0001.png f0002.png") == 0,
+          "files: '%s', want f0000.png f0001.png f0002.png", test_listing(dir));
     /* Each file is the frame made visible by that swap. */
     for (int i = 0; i < 3; i++) {
         char name[32];
@@ -219,13 +219,13 @@ static void doublebuffer_writes_each_swap(void)
 
 static void singlebuffer_writes_at_exit(void)
 {
-    const char *dir = fx_case_dir("output", "single-exit");
+    const char *dir = test_case_dir("output", "single-exit");
     const char *env[] = { output_env(dir, "s%d.png"), NULL };
     char *out = NULL;
-    int rc = fx_run_self("single-exit", dir, env, &out);
+    int rc = test_run_self("single-exit", dir, env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "s0.png") == 0, "files: '%s', want s0.png",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "s0.png") == 0, "files: '%s', want s0.png",
+          test_listing(dir));
     CHECK(png_red(path_in(dir, "s0.png"), 0, 0) == 120, "s0.png red %d",
           png_red(path_in(dir, "s0.png"), 0, 0));
     free(out);
@@ -233,7 +233,7 @@ static void singlebuffer_writes_at_exit(void)
 
 static void singlebuffer_writes_at_gflush_winclose_gexit(void)
 {
-    const char *dir = fx_case_dir("output", "single");
+    const char *dir = test_case_dir("output", "single");
     char pattern[900];
     long gid;
     snprintf(pattern, sizeof pattern, "%s/s%%d.png", dir);
@@ -242,15 +242,15 @@ static void singlebuffer_writes_at_gflush_winclose_gexit(void)
     cpack(frame_colour(0));
     clear();
     gflush();
-    CHECK(strcmp(fx_listing(dir), "s0.png") == 0, "after gflush: '%s'",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "s0.png") == 0, "after gflush: '%s'",
+          test_listing(dir));
     CHECK(png_red(path_in(dir, "s0.png"), 1, 1) == 40, "s0 red %d",
           png_red(path_in(dir, "s0.png"), 1, 1));
     /* Nothing changed: no new frame. */
     gflush();
     finish();
-    CHECK(strcmp(fx_listing(dir), "s0.png") == 0, "unchanged frame written "
-          "again: '%s'", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "s0.png") == 0, "unchanged frame written "
+          "again: '%s'", test_listing(dir));
     /* finish writes a changed frame, winclose the last one. */
     cpack(frame_colour(1));
     clear();
@@ -258,15 +258,15 @@ static void singlebuffer_writes_at_gflush_winclose_gexit(void)
     cpack(frame_colour(2));
     clear();
     winclose(gid);
-    CHECK(strcmp(fx_listing(dir), "s0.png s1.png s2.png") == 0,
-          "after finish and winclose: '%s'", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "s0.png s1.png s2.png") == 0,
+          "after finish and winclose: '%s'", test_listing(dir));
     CHECK(png_red(path_in(dir, "s1.png"), 1, 1) == 80 &&
               png_red(path_in(dir, "s2.png"), 1, 1) == 120,
           "s1 red %d (want 80), s2 red %d (want 120)",
           png_red(path_in(dir, "s1.png"), 1, 1),
           png_red(path_in(dir, "s2.png"), 1, 1));
     /* gexit writes too. */
-    dir = fx_case_dir("output", "single-gexit");
+    dir = test_case_dir("output", "single-gexit");
     snprintf(pattern, sizeof pattern, "%s/g.png", dir);
     irisgl_set_output(pattern);
     fx_open(16, 8, 0);
@@ -276,15 +276,15 @@ static void singlebuffer_writes_at_gflush_winclose_gexit(void)
     CHECK(png_red(path_in(dir, "g.png"), 1, 1) == 160, "gexit frame red %d",
           png_red(path_in(dir, "g.png"), 1, 1));
     /* Double-buffered windows are not written by gflush. */
-    dir = fx_case_dir("output", "double-gflush");
+    dir = test_case_dir("output", "double-gflush");
     snprintf(pattern, sizeof pattern, "%s/d%%d.png", dir);
     irisgl_set_output(pattern);
     gid = fx_open(16, 8, 1);
     clear();
     gflush();
     winclose(gid);
-    CHECK(strcmp(fx_listing(dir), "") == 0, "double-buffer gflush wrote "
-          "'%s'", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "") == 0, "double-buffer gflush wrote "
+          "'%s'", test_listing(dir));
     irisgl_set_output(NULL);
 }
 
@@ -293,7 +293,7 @@ static void nothing_drawn_is_no_change(void)
     /* design.md: a single-buffered frame is written "if it changed since
      * the last write".  A polygon wholly outside the window changes no
      * pixel, so the next gflush writes nothing. */
-    const char *dir = fx_case_dir("output", "unchanged");
+    const char *dir = test_case_dir("output", "unchanged");
     char pattern[900];
     float v[3][2] = { { 100, 100 }, { 110, 100 }, { 110, 110 } };
     long gid;
@@ -307,42 +307,42 @@ static void nothing_drawn_is_no_change(void)
     endpolygon();
     CHECK(fx_count_not(0xff000000u) == 0, "the polygon drew something");
     gflush();
-    CHECK(strcmp(fx_listing(dir), "u0.png") == 0, "files '%s', want u0.png "
-          "alone", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "u0.png") == 0, "files '%s', want u0.png "
+          "alone", test_listing(dir));
     irisgl_set_output(NULL);
     winclose(gid);
 }
 
 static void set_output_overrides_environment(void)
 {
-    const char *dir = fx_case_dir("output", "override");
+    const char *dir = test_case_dir("output", "override");
     const char *env[] = { output_env(dir, "a%d.png"), NULL };
     char *out = NULL;
-    int rc = fx_run_self("override", dir, env, &out);
+    int rc = test_run_self("override", dir, env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "b0.png") == 0, "files '%s', want b0.png",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "b0.png") == 0, "files '%s', want b0.png",
+          test_listing(dir));
     free(out);
     /* irisgl_set_output(NULL) turns the environment's output off. */
-    dir = fx_case_dir("output", "override-off");
+    dir = test_case_dir("output", "override-off");
     env[0] = output_env(dir, "a%d.png");
-    rc = fx_run_self("override-off", dir, env, &out);
+    rc = test_run_self("override-off", dir, env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "") == 0, "files '%s', want none",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "") == 0, "files '%s', want none",
+          test_listing(dir));
     free(out);
 }
 
 static void irisgl_frames_stops_the_program(void)
 {
-    const char *dir = fx_case_dir("output", "frames");
+    const char *dir = test_case_dir("output", "frames");
     const char *env[] = { output_env(dir, "f%d.png"), "IRISGL_FRAMES=3",
                           NULL };
     char *out = NULL;
-    int rc = fx_run_self("forever", dir, env, &out);
+    int rc = test_run_self("forever", dir, env, &out);
     CHECK(rc == 0, "child exited %d, want 0 after 3 frames: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "f0.png f1.png f2.png") == 0,
-          "files '%s', want f0.png f1.png f2.png", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f0.png f1.png f2.png") == 0,
+          "files '%s', want f0.png f1.png f2.png", test_listing(dir));
     CHECK(png_red(path_in(dir, "f2.png"), 0, 0) == 120, "last frame red %d",
           png_red(path_in(dir, "f2.png"), 0, 0));
     free(out);
@@ -350,16 +350,16 @@ static void irisgl_frames_stops_the_program(void)
 
 static void qread_on_empty_queue_ends_the_program(void)
 {
-    const char *dir = fx_case_dir("output", "qread");
+    const char *dir = test_case_dir("output", "qread");
     const char *env[] = { output_env(dir, "q.png"), NULL };
     char *out = NULL;
-    int rc = fx_run_self("qread", dir, env, &out);
+    int rc = test_run_self("qread", dir, env, &out);
     CHECK(rc == 0, "child exited %d, want 0: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "q.png") == 0, "files '%s', want q.png",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "q.png") == 0, "files '%s', want q.png",
+          test_listing(dir));
     CHECK(png_red(path_in(dir, "q.png"), 2, 2) == 80, "frame red %d",
           png_red(path_in(dir, "q.png"), 2, 2));
-    CHECK(fx_count_lines(out, "irisgl: qread: ") == 1,
+    CHECK(test_count_lines(out, "irisgl: qread: ") == 1,
           "want one qread line, got: %s", out);
     free(out);
 }
@@ -380,7 +380,7 @@ static void quad_at(double x0, double x1, double y0, double y1, double z)
 
 static void exr_depth_and_colours_match_png(void)
 {
-    const char *dir = fx_case_dir("output", "exr");
+    const char *dir = test_case_dir("output", "exr");
     const int W = 64, H = 48;
     struct test_exr img;
     char err[256];
@@ -410,8 +410,8 @@ static void exr_depth_and_colours_match_png(void)
     quad_at(2, 6, -2, 2, -20);
     CHECK(irisgl_save_frame(path_in(dir, "f.exr")) == 0, "save .exr failed");
     CHECK(irisgl_save_frame(path_in(dir, "f.png")) == 0, "save .png failed");
-    CHECK(strcmp(fx_listing(dir), "f.exr f.png") == 0, "files '%s'",
-          fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f.exr f.png") == 0, "files '%s'",
+          test_listing(dir));
     memset(&img, 0, sizeof img);
     if (test_read_exr(path_in(dir, "f.exr"), &img, err, sizeof err) != 0) {
         CHECK(0, "reading f.exr: %s", err);
@@ -474,7 +474,7 @@ static void exr_depth_and_colours_match_png(void)
 
 static void save_frame_writes_the_visible_frame(void)
 {
-    const char *dir = fx_case_dir("output", "save");
+    const char *dir = test_case_dir("output", "save");
     long gid = fx_open(16, 8, 1);
     cpack(frame_colour(4));             /* back buffer: not visible yet */
     clear();
@@ -497,14 +497,14 @@ static void save_frame_writes_the_visible_frame(void)
     CHECK(irisgl_save_frame(path_in(dir, "x.bmp")) == -1,
           "an unknown extension did not fail");
     fx_warn_end();
-    CHECK(strcmp(fx_listing(dir), "after.png before.png") == 0,
-          "files '%s'", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "after.png before.png") == 0,
+          "files '%s'", test_listing(dir));
     winclose(gid);
 }
 
 static void write_failure_warns_once_leaves_nothing(void)
 {
-    const char *dir = fx_case_dir("output", "fail");
+    const char *dir = test_case_dir("output", "fail");
     char pattern[900];
     long gid, before;
     /* The target name is a directory: the temporary file is made, the
@@ -526,18 +526,18 @@ static void write_failure_warns_once_leaves_nothing(void)
           "the message does not name the file: '%s'", fx_warn_msg(0));
     CHECK(irisgl_warning_count() - before == 2, "count grew by %ld, want 2",
           irisgl_warning_count() - before);
-    CHECK(strcmp(fx_listing(dir), "f0.png f1.png") == 0,
+    CHECK(strcmp(test_listing(dir), "f0.png f1.png") == 0,
           "directory holds '%s', want only the two directories",
-          fx_listing(dir));
-    CHECK(strcmp(fx_listing(path_in(dir, "f0.png")), "") == 0,
+          test_listing(dir));
+    CHECK(strcmp(test_listing(path_in(dir, "f0.png")), "") == 0,
           "something was written inside f0.png/: '%s'",
-          fx_listing(path_in(dir, "f0.png")));
+          test_listing(path_in(dir, "f0.png")));
     /* An unwritable place: a directory that does not exist. */
     snprintf(pattern, sizeof pattern, "%s/missing/f%%d.png", dir);
     irisgl_set_output(pattern);
     swapbuffers();
-    CHECK(strcmp(fx_listing(dir), "f0.png f1.png") == 0,
-          "directory holds '%s'", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "f0.png f1.png") == 0,
+          "directory holds '%s'", test_listing(dir));
     /* A directory without write permission (root writes anyway, so only
      * for other users). */
     if (geteuid() != 0) {
@@ -546,8 +546,8 @@ static void write_failure_warns_once_leaves_nothing(void)
         snprintf(pattern, sizeof pattern, "%s/f%%d.png", ro);
         irisgl_set_output(pattern);
         swapbuffers();
-        CHECK(strcmp(fx_listing(ro), "") == 0, "read-only directory holds "
-              "'%s'", fx_listing(ro));
+        CHECK(strcmp(test_listing(ro), "") == 0, "read-only directory holds "
+              "'%s'", test_listing(ro));
         chmod(ro, 0755);
     }
     fx_warn_end();
@@ -567,22 +567,22 @@ static void exit_time_write_failure_names_its_call(void)
         { "exit-fail", "irisgl: exit: " },
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        const char *dir = fx_case_dir("output", cases[i].mode);
+        const char *dir = test_case_dir("output", cases[i].mode);
         const char *env[] = { output_env(dir, "missing/f.png"), NULL };
         char *out = NULL;
-        int rc = fx_run_self(cases[i].mode, dir, env, &out);
+        int rc = test_run_self(cases[i].mode, dir, env, &out);
         CHECK(rc == 1, "%s: child exited %d, want 1", cases[i].mode, rc);
-        CHECK(fx_count_lines(out, "irisgl: ") == 2 &&
-                  fx_count_lines(out, "cannot write") == 1 &&
-                  fx_count_lines(out, "irisgl: exit: no frame could be "
+        CHECK(test_count_lines(out, "irisgl: ") == 2 &&
+                  test_count_lines(out, "cannot write") == 1 &&
+                  test_count_lines(out, "irisgl: exit: no frame could be "
                                       "written (1 failed)") == 1,
               "%s: want one 'cannot write' line and the summary, got: %s",
               cases[i].mode, out);
         CHECK(strncmp(out, cases[i].call, strlen(cases[i].call)) == 0,
               "%s: the first line does not start with '%s': %s",
               cases[i].mode, cases[i].call, out);
-        CHECK(strcmp(fx_listing(dir), "") == 0, "%s: left '%s'",
-              cases[i].mode, fx_listing(dir));
+        CHECK(strcmp(test_listing(dir), "") == 0, "%s: left '%s'",
+              cases[i].mode, test_listing(dir));
         free(out);
     }
 }
@@ -591,30 +591,30 @@ static void exit_time_write_failure_names_its_call(void)
 
 static void each_warning_printed_once(void)
 {
-    const char *dir = fx_case_dir("output", "loop");
+    const char *dir = test_case_dir("output", "loop");
     const char *env[] = { "IRISGL_OUTPUT=", "IRISGL_QUIET=1", NULL };
     char *out = NULL;
-    int rc = fx_run_self("loop1000", dir, env, &out);
+    int rc = test_run_self("loop1000", dir, env, &out);
     CHECK(rc == 0, "child exited %d", rc);
     /* 1000 empty pops: one stderr line naming popmatrix. */
-    CHECK(fx_count_lines(out, "irisgl: popmatrix: ") == 1,
+    CHECK(test_count_lines(out, "irisgl: popmatrix: ") == 1,
           "popmatrix lines: %d in: %s",
-          fx_count_lines(out, "irisgl: popmatrix: "), out);
+          test_count_lines(out, "irisgl: popmatrix: "), out);
     /* The handler got "irisgl: pdr: ..." once, nothing went to stderr,
      * and all 1000 were counted. */
-    CHECK(fx_count_lines(out, "HANDLER irisgl: pdr: ") == 1 &&
-              fx_count_lines(out, "pdr") == 1,
+    CHECK(test_count_lines(out, "HANDLER irisgl: pdr: ") == 1 &&
+              test_count_lines(out, "pdr") == 1,
           "pdr lines: handler %d, all %d in: %s",
-          fx_count_lines(out, "HANDLER irisgl: pdr: "),
-          fx_count_lines(out, "pdr"), out);
-    CHECK(fx_count_lines(out, "COUNTED 1000") == 1, "count line missing: %s",
+          test_count_lines(out, "HANDLER irisgl: pdr: "),
+          test_count_lines(out, "pdr"), out);
+    CHECK(test_count_lines(out, "COUNTED 1000") == 1, "count line missing: %s",
           out);
     /* After the handler is removed, warnings go to stderr again. */
-    CHECK(fx_count_lines(out, "irisgl: pclos: ") == 1,
-          "pclos lines: %d in: %s", fx_count_lines(out, "irisgl: pclos: "),
+    CHECK(test_count_lines(out, "irisgl: pclos: ") == 1,
+          "pclos lines: %d in: %s", test_count_lines(out, "irisgl: pclos: "),
           out);
-    CHECK(fx_count_lines(out, "irisgl:") == 3, "%d irisgl lines, want 3: %s",
-          fx_count_lines(out, "irisgl:"), out);
+    CHECK(test_count_lines(out, "irisgl:") == 3, "%d irisgl lines, want 3: %s",
+          test_count_lines(out, "irisgl:"), out);
     free(out);
 }
 
@@ -623,28 +623,28 @@ static void drawing_before_winopen_warns_does_nothing(void)
     const char *calls[] = { "cpack", "clear", "bgnpolygon", "v3f",
                             "endpolygon", "pmv", "pdr", "pclos", "rectfi",
                             "translate" };
-    const char *dir = fx_case_dir("output", "nowindow");
+    const char *dir = test_case_dir("output", "nowindow");
     const char *env[] = { "IRISGL_OUTPUT=", "IRISGL_QUIET=1", NULL };
     char *out = NULL;
-    int rc = fx_run_self("nowindow", dir, env, &out);
+    int rc = test_run_self("nowindow", dir, env, &out);
     CHECK(rc == 0, "child exited %d: %s", rc, out);
-    CHECK(fx_count_lines(out, "FB -1") == 1, "irisgl_get_framebuffer "
+    CHECK(test_count_lines(out, "FB -1") == 1, "irisgl_get_framebuffer "
           "without a window did not fail: %s", out);
-    CHECK(fx_count_lines(out, "DRAWN 0") == 1 && fx_count_lines(out, "TX 0")
+    CHECK(test_count_lines(out, "DRAWN 0") == 1 && test_count_lines(out, "TX 0")
           == 1, "something was kept for the window opened later: %s", out);
     for (size_t i = 0; i < sizeof calls / sizeof calls[0]; i++) {
         char want[64];
         /* rectfi may report as rectf, the call it is a form of. */
         snprintf(want, sizeof want, "irisgl: %s: ",
                  strcmp(calls[i], "rectfi") == 0 ? "rectf" : calls[i]);
-        CHECK(fx_count_lines(out, want) == 1,
-              "%d lines starting '%s' (want 1)", fx_count_lines(out, want),
+        CHECK(test_count_lines(out, want) == 1,
+              "%d lines starting '%s' (want 1)", test_count_lines(out, want),
               want);
     }
-    CHECK(fx_count_lines(out, "no window") == fx_count_lines(out, "irisgl:")
-          && fx_count_lines(out, "irisgl:") <= 12,
+    CHECK(test_count_lines(out, "no window") == test_count_lines(out, "irisgl:")
+          && test_count_lines(out, "irisgl:") <= 12,
           "%d warning lines for 10 calls x 1000: %s",
-          fx_count_lines(out, "irisgl:"), out);
+          test_count_lines(out, "irisgl:"), out);
     free(out);
 }
 

@@ -365,7 +365,7 @@ static int child_bpad(void)
 /* Event scripts name the GL2 devices as device.h does. */
 static void event_script_names_gl2_devices(void)
 {
-    const char *dir = fx_case_dir("period_names", "bpad");
+    const char *dir = test_case_dir("period_names", "bpad");
     static char script[1100], env_events[1200];
     const char *env[] = { env_events, "IRISGL_OUTPUT=", "IRISGL_FRAMES=",
                           "IRISGL_QUIET=1", NULL };
@@ -380,7 +380,7 @@ static void event_script_names_gl2_devices(void)
         return;
     fputs("press BPAD0\n", f);
     fclose(f);
-    rc = fx_run_self("bpad", "", env, &out);
+    rc = test_run_self("bpad", "", env, &out);
     CHECK(rc == 0 && out && strstr(out, "event 105 1"), "status %d: %s", rc,
           out ? out : "(no output)");
     free(out);

@@ -8,7 +8,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +17,7 @@
 
 static void overlay_composed_over(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     unsigned *png;
     int pw = 0, ph = 0;
     const char *path = "build/test/out/planes_overlay.png";
@@ -31,11 +31,11 @@ static void overlay_composed_over(void)
     color(1);
     rectfi(2, 2, 5, 5);
     drawmode(NORMALDRAW);
-    CHECK(pt_rgba(3, 3) == 0xff00ff00u, "overlay index 1 wins: %08x",
-          pt_rgba(3, 3));
-    CHECK(pt_rgba(9, 9) == RED_PIXEL, "overlay 0 is transparent: %08x",
-          pt_rgba(9, 9));
-    CHECK(pt_pixels()[3 * 16 + 3] == RED_PIXEL, "the normal planes are "
+    CHECK(fx_rgba(3, 3) == 0xff00ff00u, "overlay index 1 wins: %08x",
+          fx_rgba(3, 3));
+    CHECK(fx_rgba(9, 9) == RED_PIXEL, "overlay 0 is transparent: %08x",
+          fx_rgba(9, 9));
+    CHECK(fx_draw_pixels()[3 * 16 + 3] == RED_PIXEL, "the normal planes are "
           "untouched");
     /* The normal planes' map is not the overlay's. */
     {
@@ -61,21 +61,21 @@ static void overlay_composed_over(void)
     color(PUP_WHITE);
     pnt2i(3, 3);
     drawmode(NORMALDRAW);
-    CHECK(pt_rgba(3, 3) == 0xffffffffu, "pop-up over overlay: %08x",
-          pt_rgba(3, 3));
+    CHECK(fx_rgba(3, 3) == 0xffffffffu, "pop-up over overlay: %08x",
+          fx_rgba(3, 3));
     /* Clearing the overlay to 0 shows the normal planes again. */
     drawmode(OVERDRAW);
     color(0);
     clear();
     drawmode(NORMALDRAW);
-    CHECK(pt_rgba(4, 4) == RED_PIXEL, "overlay cleared: %08x",
-          pt_rgba(4, 4));
+    CHECK(fx_rgba(4, 4) == RED_PIXEL, "overlay cleared: %08x",
+          fx_rgba(4, 4));
     winclose(gid);
 }
 
 static void underlay_composed_under(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     CHECK(getgdesc(GD_OVERUNDER_SHARED) == 1 &&
               getgdesc(GD_BITS_UNDR_SNG_CMODE) == 2 &&
               getgdesc(GD_BITS_OVER_SNG_CMODE) == 2 &&
@@ -97,15 +97,15 @@ static void underlay_composed_under(void)
     clear();
     cpack(RED_PIXEL);
     rectfi(0, 0, 3, 3);
-    CHECK(pt_rgba(1, 1) == RED_PIXEL, "normal planes over the underlay");
-    CHECK(pt_rgba(8, 8) == 0xffff0000u, "underlay where normal is 0: %08x",
-          pt_rgba(8, 8));
+    CHECK(fx_rgba(1, 1) == RED_PIXEL, "normal planes over the underlay");
+    CHECK(fx_rgba(8, 8) == 0xffff0000u, "underlay where normal is 0: %08x",
+          fx_rgba(8, 8));
     winclose(gid);
 }
 
 static void each_mode_keeps_its_colour(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     short r, g, b;
     zbuffer(TRUE);
     zclear();
@@ -127,9 +127,9 @@ static void each_mode_keeps_its_colour(void)
     drawmode(NORMALDRAW);
     /* The overlay rect drew index 3 & mask 1 = 1 and left the z buffer
      * alone. */
-    CHECK(pt_rgba(4, 4) == RED_PIXEL, "overlay index 1 shown: %08x",
-          pt_rgba(4, 4));
-    CHECK(pt_zbuf()[4 * 8 + 4] == getgdesc(GD_ZMAX), "z untouched");
+    CHECK(fx_rgba(4, 4) == RED_PIXEL, "overlay index 1 shown: %08x",
+          fx_rgba(4, 4));
+    CHECK(fx_zbuf()[4 * 8 + 4] == getgdesc(GD_ZMAX), "z untouched");
     zbuffer(FALSE);
     winclose(gid);
 }
@@ -154,17 +154,17 @@ static void colour_map_window_planes(void)
     color(1);
     pnt2i(5, 5);
     drawmode(NORMALDRAW);
-    CHECK(pt_rgba(2, 2) == 0xff0000ffu, "pop-up PUP_COLOR on top: %08x",
-          pt_rgba(2, 2));
-    CHECK(pt_pixels()[2 * 8 + 2] == 9, "normal index kept under it");
-    CHECK(pt_rgba(5, 5) == 0xff000000u, "nothing drawn in CURSORDRAW: %08x",
-          pt_rgba(5, 5));
+    CHECK(fx_rgba(2, 2) == 0xff0000ffu, "pop-up PUP_COLOR on top: %08x",
+          fx_rgba(2, 2));
+    CHECK(fx_draw_pixels()[2 * 8 + 2] == 9, "normal index kept under it");
+    CHECK(fx_rgba(5, 5) == 0xff000000u, "nothing drawn in CURSORDRAW: %08x",
+          fx_rgba(5, 5));
     winclose(gid);
 }
 
 static void planes_read_back(void)
 {
-    long gid = pt_window(8, 8, 0);
+    long gid = fx_window(8, 8, 0);
     unsigned long v[2] = { 99, 99 };
     cpack(RED_PIXEL);
     clear();
@@ -190,7 +190,7 @@ static void planes_read_back(void)
 
 static void drawmode_is_immediate(void)
 {
-    long gid = pt_window(4, 4, 0);
+    long gid = fx_window(4, 4, 0);
     /* drawmode(3G): "available only in immediate mode". */
     makeobj(20);
     drawmode(OVERDRAW);
@@ -205,8 +205,8 @@ static void drawmode_is_immediate(void)
 
 static void bad_planes_warn_once(void)
 {
-    long gid = pt_window(8, 8, 0);
-    pt_warnings_start();
+    long gid = fx_window(8, 8, 0);
+    fx_warn_begin();
     drawmode(0x999);
     overlay(3);
     underlay(-1);
@@ -214,12 +214,12 @@ static void bad_planes_warn_once(void)
     cpack(0xffffffff);              /* RGB colour into index planes */
     mapcolor(40, 1, 2, 3);          /* the overlay map has 16 entries */
     drawmode(NORMALDRAW);
-    pt_warnings_stop();
-    CHECK(pt_warnings_with("drawmode") == 1, "drawmode:\n%s", pt_warnings());
-    CHECK(pt_warnings_with("overlay") == 1, "overlay");
-    CHECK(pt_warnings_with("underlay") == 1, "underlay");
-    CHECK(pt_warnings_with("cpack") == 1, "cpack in the overlay");
-    CHECK(pt_warnings_with("mapcolor") == 1, "mapcolor");
+    fx_warn_end();
+    CHECK(fx_warn_find("drawmode") == 1, "drawmode:\n%s", fx_warn_text());
+    CHECK(fx_warn_find("overlay") == 1, "overlay");
+    CHECK(fx_warn_find("underlay") == 1, "underlay");
+    CHECK(fx_warn_find("cpack") == 1, "cpack in the overlay");
+    CHECK(fx_warn_find("mapcolor") == 1, "mapcolor");
     CHECK(getdrawmode() == NORMALDRAW, "drawmode unchanged");
     winclose(gid);
 }

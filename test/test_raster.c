@@ -7,7 +7,7 @@
  * degenerate polygons, Gouraud's bilinear interpolation, flat shading,
  * triangle meshes, quadrilateral strips, lines and points.
  *
- * Expected coverage comes from pt_ref_inside (pixtest.c): the sample
+ * Expected coverage comes from fx_ref_inside (glfix.c): the sample
  * point moved by (eps, eps^2), decided by exact cross products - a
  * different computation from the rasterizer's stepped DDA - and, for the
  * corner cases, from pixel sets worked out by hand in the comments.
@@ -16,7 +16,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -45,8 +45,8 @@ static void polygon_user(const double *xy, int n)
 static void user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y)
 {
     for (int i = 0; i < n; i++) {
-        X[i] = pt_user_fixed(xy[2 * i]);
-        Y[i] = pt_user_fixed(xy[2 * i + 1]);
+        X[i] = fx_user_fixed(xy[2 * i]);
+        Y[i] = fx_user_fixed(xy[2 * i + 1]);
     }
 }
 
@@ -55,10 +55,10 @@ static long count_not(int want, const char *what)
 {
     int w, h;
     long bad = 0;
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
-            int c = pt_red(x, y);
+            int c = fx_red(x, y);
             if (c != want) {
                 if (bad < 4)
                     test_note("%s: pixel (%d,%d) drawn %d times", what, x, y,
@@ -74,11 +74,11 @@ static long only_rect(int x0, int x1, int y0, int y1, const char *what)
 {
     int w, h;
     long bad = 0;
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             int want = x >= x0 && x <= x1 && y >= y0 && y <= y1;
-            int got = pt_red(x, y);
+            int got = fx_red(x, y);
             if (got != want) {
                 if (bad < 4)
                     test_note("%s: pixel (%d,%d) drawn %d times, want %d",
@@ -92,8 +92,8 @@ static long only_rect(int x0, int x1, int y0, int y1, const char *what)
 static unsigned pixel(int x, int y)
 {
     int w, h;
-    pt_size(&w, &h);
-    return pt_pixels()[(size_t)y * w + x];
+    fx_size(&w, &h);
+    return fx_draw_pixels()[(size_t)y * w + x];
 }
 
 static int chan(unsigned p, int k)
@@ -116,7 +116,7 @@ struct grid {
  * (x0, y0), CELL apart, moved by up to +-jit on the 1/256 grid; when
  * pin_border, the outermost vertices stay on the border lines. */
 static void grid_make(struct grid *g, int nx, int ny, double x0, double y0,
-                      double jit, int pin_border, pt_rng *r)
+                      double jit, int pin_border, fx_rng *r)
 {
     g->nx = nx;
     g->ny = ny;
@@ -127,9 +127,9 @@ static void grid_make(struct grid *g, int nx, int ny, double x0, double y0,
             int k = j * (nx + 1) + i;
             int fx = pin_border && (i == 0 || i == nx);
             int fy = pin_border && (j == 0 || j == ny);
-            g->x[k] = x0 + i * CELL + (fx ? 0 : pt_grid(pt_uniform(r, -jit,
+            g->x[k] = x0 + i * CELL + (fx ? 0 : fx_grid(fx_uniform(r, -jit,
                                                                     jit)));
-            g->y[k] = y0 + j * CELL + (fy ? 0 : pt_grid(pt_uniform(r, -jit,
+            g->y[k] = y0 + j * CELL + (fy ? 0 : fx_grid(fx_uniform(r, -jit,
                                                                     jit)));
         }
 }
@@ -165,12 +165,12 @@ static void tri3(const struct grid *g, int ia, int ja, int ib, int jb,
 /* Draws every cell of g as a random choice of two triangles (either
  * diagonal), one quad, a fan of four triangles around a point inside, or
  * a two-triangle tmesh; each in a random orientation. */
-static void grid_draw_mixed(const struct grid *g, pt_rng *r, int allow_fan)
+static void grid_draw_mixed(const struct grid *g, fx_rng *r, int allow_fan)
 {
     for (int j = 0; j < g->ny; j++)
         for (int i = 0; i < g->nx; i++) {
-            int kind = (int)pt_below(r, allow_fan ? 5 : 4);
-            int rev = (int)pt_below(r, 2);
+            int kind = (int)fx_below(r, allow_fan ? 5 : 4);
+            int rev = (int)fx_below(r, 2);
             switch (kind) {
             case 0:
                 tri3(g, i, j, i + 1, j, i + 1, j + 1, rev);
@@ -207,8 +207,8 @@ static void grid_draw_mixed(const struct grid *g, pt_rng *r, int allow_fan)
                 /* The cell's quad is convex (jitter < CELL/4), so a
                  * point near its middle sees every edge. */
                 int k = j * (g->nx + 1) + i;
-                double cx = g->x[k] + CELL / 2.0 + pt_grid(pt_uniform(r, -1, 1));
-                double cy = g->y[k] + CELL / 2.0 + pt_grid(pt_uniform(r, -1, 1));
+                double cx = g->x[k] + CELL / 2.0 + fx_grid(fx_uniform(r, -1, 1));
+                double cy = g->y[k] + CELL / 2.0 + fx_grid(fx_uniform(r, -1, 1));
                 int ci[5] = { i, i + 1, i + 1, i, i };
                 int cj[5] = { j, j, j + 1, j + 1, j };
                 for (int e = 0; e < 4; e++) {
@@ -226,18 +226,18 @@ static void grid_draw_mixed(const struct grid *g, pt_rng *r, int allow_fan)
 
 static void watertight_grid_mesh(void)
 {
-    pt_rng r;
+    fx_rng r;
     struct grid g;
-    long gid = pt_window(GW, GH, 0);
-    pt_seed(&r, 1);
+    long gid = fx_window(GW, GH, 0);
+    fx_seed(&r, 1);
     /* The border vertices lie on the window's outer pixel edges
      * (user -0.5 and w-0.5), the others are jittered by up to 2 px. */
     grid_make(&g, GW / CELL, GH / CELL, -0.5, -0.5, 2.0, 1, &r);
-    pt_count_begin();
+    fx_count_begin();
     grid_draw_mixed(&g, &r, 1);
     CHECK(count_not(1, "mixed mesh") == 0,
           "a mesh covering the window must draw every pixel exactly once");
-    pt_count_end();
+    fx_count_end();
     grid_free(&g);
     winclose(gid);
 }
@@ -246,12 +246,12 @@ static void watertight_many_seeds(void)
 {
     /* Smaller windows, many different jitters, some with vertices far
      * from any pixel centre and some snapped exactly onto centres. */
-    long gid = pt_window(60, 40, 0);
+    long gid = fx_window(60, 40, 0);
     for (int seed = 10; seed < 40; seed++) {
-        pt_rng r;
+        fx_rng r;
         struct grid g;
         char what[64];
-        pt_seed(&r, (uint64_t)seed);
+        fx_seed(&r, (uint64_t)seed);
         grid_make(&g, 6, 4, -0.5, -0.5,
                   seed & 1 ? (seed % 3 == 0 ? 1.5 : 2.0) : 0.0, 1, &r);
         if (seed % 3 == 0) {
@@ -264,24 +264,24 @@ static void watertight_many_seeds(void)
                     g.y[k] = floor(g.y[k] + 0.5);
             }
         }
-        pt_count_begin();
+        fx_count_begin();
         grid_draw_mixed(&g, &r, 1);
         snprintf(what, sizeof what, "seed %d", seed);
         CHECK(count_not(1, what) == 0, "%s: not watertight", what);
         grid_free(&g);
     }
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void watertight_qstrips(void)
 {
-    pt_rng r;
+    fx_rng r;
     struct grid g;
-    long gid = pt_window(GW, GH, 0);
-    pt_seed(&r, 2);
+    long gid = fx_window(GW, GH, 0);
+    fx_seed(&r, 2);
     grid_make(&g, GW / CELL, GH / CELL, -0.5, -0.5, 2.0, 1, &r);
-    pt_count_begin();
+    fx_count_begin();
     /* One quadrilateral strip per row of cells: bottom, top, bottom, ... */
     for (int j = 0; j < g.ny; j++) {
         bgnqstrip();
@@ -293,7 +293,7 @@ static void watertight_qstrips(void)
     }
     CHECK(count_not(1, "qstrips") == 0, "quad strips must be watertight");
     /* The same grid as long triangle meshes per row. */
-    pt_count_begin();
+    fx_count_begin();
     for (int j = 0; j < g.ny; j++) {
         bgntmesh();
         for (int i = 0; i <= g.nx; i++) {
@@ -303,7 +303,7 @@ static void watertight_qstrips(void)
         endtmesh();
     }
     CHECK(count_not(1, "tmesh rows") == 0, "tmesh rows must be watertight");
-    pt_count_end();
+    fx_count_end();
     grid_free(&g);
     winclose(gid);
 }
@@ -312,18 +312,18 @@ static void watertight_qstrips(void)
  * swaptmesh before each new perimeter vertex: (c, p0, p1), (c, p1, p2)... */
 static void watertight_fan(void)
 {
-    pt_rng r;
-    long gid = pt_window(GW, GH, 0);
+    fx_rng r;
+    long gid = fx_window(GW, GH, 0);
     double px[200], py[200];
     int n = 0;
     const double l = -0.5, b = -0.5, rt = GW - 0.5, t = GH - 0.5;
-    pt_seed(&r, 3);
+    fx_seed(&r, 3);
     /* walk the border counter-clockwise from the bottom-left corner */
     for (int side = 0; side < 4; side++) {
-        int k = 8 + (int)pt_below(&r, 20);
+        int k = 8 + (int)fx_below(&r, 20);
         double s[40];
         for (int q = 0; q < k; q++)
-            s[q] = pt_grid(pt_uniform(&r, 0.02, 0.98));
+            s[q] = fx_grid(fx_uniform(&r, 0.02, 0.98));
         for (int q = 1; q < k; q++)     /* sort */
             for (int p = q; p > 0 && s[p - 1] > s[p]; p--) {
                 double tmp = s[p];
@@ -336,16 +336,16 @@ static void watertight_fan(void)
         for (int q = 0; q < k; q++, n++) {
             double u = s[q];
             switch (side) {
-            case 0: px[n] = pt_grid(l + u * (rt - l)); py[n] = b; break;
-            case 1: px[n] = rt; py[n] = pt_grid(b + u * (t - b)); break;
-            case 2: px[n] = pt_grid(rt - u * (rt - l)); py[n] = t; break;
-            default: px[n] = l; py[n] = pt_grid(t - u * (t - b)); break;
+            case 0: px[n] = fx_grid(l + u * (rt - l)); py[n] = b; break;
+            case 1: px[n] = rt; py[n] = fx_grid(b + u * (t - b)); break;
+            case 2: px[n] = fx_grid(rt - u * (rt - l)); py[n] = t; break;
+            default: px[n] = l; py[n] = fx_grid(t - u * (t - b)); break;
             }
         }
     }
-    pt_count_begin();
+    fx_count_begin();
     bgntmesh();
-    vtx(pt_grid(57.3), pt_grid(71.9));
+    vtx(fx_grid(57.3), fx_grid(71.9));
     vtx(px[0], py[0]);
     for (int k = 1; k <= n; k++) {
         swaptmesh();
@@ -354,7 +354,7 @@ static void watertight_fan(void)
     endtmesh();
     CHECK(count_not(1, "fan") == 0, "a %d-triangle fan must cover the "
           "window once", n);
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -363,21 +363,21 @@ static void watertight_fan(void)
 static void watertight_many_vertex_bands(void)
 {
     enum { M = 240, K = 6 };
-    pt_rng r;
-    long gid = pt_window(GW, GH, 0);
+    fx_rng r;
+    long gid = fx_window(GW, GH, 0);
     static double lx[K + 1][M], ly[K + 1][M];
     double band = (double)GH / K;
-    pt_seed(&r, 4);
+    fx_seed(&r, 4);
     for (int k = 0; k <= K; k++)
         for (int m = 0; m < M; m++) {
-            double u = (m == 0 || m == M - 1) ? 0 : pt_uniform(&r, -0.3, 0.3);
-            lx[k][m] = pt_grid(-0.5 + (m + u) * GW / (M - 1.0));
+            double u = (m == 0 || m == M - 1) ? 0 : fx_uniform(&r, -0.3, 0.3);
+            lx[k][m] = fx_grid(-0.5 + (m + u) * GW / (M - 1.0));
             ly[k][m] = -0.5 + k * band +
                        ((k == 0 || k == K) ? 0
-                                          : pt_grid(pt_uniform(&r, -0.4, 0.4) *
+                                          : fx_grid(fx_uniform(&r, -0.4, 0.4) *
                                                     band));
         }
-    pt_count_begin();
+    fx_count_begin();
     for (int k = 0; k < K; k++) {
         bgnpolygon();
         for (int m = 0; m < M; m++)
@@ -388,7 +388,7 @@ static void watertight_many_vertex_bands(void)
     }
     CHECK(count_not(1, "bands") == 0,
           "%d-vertex concave bands must tile the window", 2 * M);
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -396,17 +396,17 @@ static void watertight_many_vertex_bands(void)
  * edges along the window border. */
 static void watertight_clipped_mesh(void)
 {
-    pt_rng r;
+    fx_rng r;
     struct grid g;
-    long gid = pt_window(GW, GH, 0);
-    pt_seed(&r, 5);
+    long gid = fx_window(GW, GH, 0);
+    fx_seed(&r, 5);
     grid_make(&g, (GW + 80) / CELL, (GH + 80) / CELL, -40.5, -40.5, 2.0, 0,
               &r);
-    pt_count_begin();
+    fx_count_begin();
     grid_draw_mixed(&g, &r, 1);
     CHECK(count_not(1, "clipped mesh") == 0,
           "a mesh clipped at the window border must stay watertight");
-    pt_count_end();
+    fx_count_end();
     grid_free(&g);
     winclose(gid);
 }
@@ -416,33 +416,33 @@ static void watertight_clipped_mesh(void)
 static void watertight_internal(void)
 {
     enum { N = 8, S = 7 * IGL_SUBPIXEL_ONE, TW = N * 7 };
-    pt_target pt;
-    pt_rng r;
+    fx_target pt;
+    fx_rng r;
     int32_t X[(N + 1) * (N + 1)], Y[(N + 1) * (N + 1)];
     long bad = 0, refbad = 0;
-    pt_target_init(&pt, TW, TW);
-    pt_seed(&r, 6);
+    fx_target_init(&pt, TW, TW);
+    fx_seed(&r, 6);
     for (int round = 0; round < 6; round++) {
-        pt_target sub;
-        pt_target_init(&sub, TW, TW);
+        fx_target sub;
+        fx_target_init(&sub, TW, TW);
         for (int j = 0; j <= N; j++)
             for (int i = 0; i <= N; i++) {
                 int k = j * (N + 1) + i;
                 /* up to S/5: every cell stays convex, either diagonal
                  * splits it into two triangles */
                 int jx = (i == 0 || i == N) ? 0
-                                            : (int)pt_below(&r, 2 * S / 5) - S / 5;
+                                            : (int)fx_below(&r, 2 * S / 5) - S / 5;
                 int jy = (j == 0 || j == N) ? 0
-                                            : (int)pt_below(&r, 2 * S / 5) - S / 5;
+                                            : (int)fx_below(&r, 2 * S / 5) - S / 5;
                 X[k] = i * S + jx;
                 Y[k] = j * S + jy;
             }
-        pt_target_clear(&pt);
+        fx_target_clear(&pt);
         for (int j = 0; j < N; j++)
             for (int i = 0; i < N; i++) {
                 int a = j * (N + 1) + i, b = a + 1, c = a + N + 2, d = a + N + 1;
                 int t1[3], t2[3];
-                if (pt_below(&r, 2)) {
+                if (fx_below(&r, 2)) {
                     int u1[3] = { a, b, c }, u2[3] = { a, c, d };
                     memcpy(t1, u1, sizeof t1);
                     memcpy(t2, u2, sizeof t2);
@@ -455,25 +455,25 @@ static void watertight_internal(void)
                     int *t = q ? t2 : t1;
                     int32_t tx[3] = { X[t[0]], X[t[1]], X[t[2]] };
                     int32_t ty[3] = { Y[t[0]], Y[t[1]], Y[t[2]] };
-                    pt_fill(&pt, tx, ty, 3, 0);
-                    pt_target_clear(&sub);
-                    pt_fill(&sub, tx, ty, 3, 0);
-                    refbad += pt_compare_ref(&sub, tx, ty, 3, 0, "triangle");
+                    fx_fill(&pt, tx, ty, 3, 0);
+                    fx_target_clear(&sub);
+                    fx_fill(&sub, tx, ty, 3, 0);
+                    refbad += fx_compare_ref(&sub, tx, ty, 3, 0, "triangle");
                 }
             }
         for (int y = 0; y < TW; y++)
             for (int x = 0; x < TW; x++)
-                if (pt_count(&pt, x, y) != 1) {
+                if (fx_count(&pt, x, y) != 1) {
                     if (bad < 4)
                         test_note("round %d: pixel (%d,%d) drawn %d times",
-                                  round, x, y, pt_count(&pt, x, y));
+                                  round, x, y, fx_count(&pt, x, y));
                     bad++;
                 }
-        pt_target_free(&sub);
+        fx_target_free(&sub);
     }
     CHECK(bad == 0, "%ld pixels not drawn exactly once", bad);
     CHECK(refbad == 0, "%ld pixels differ from the reference", refbad);
-    pt_target_free(&pt);
+    fx_target_free(&pt);
 }
 
 /* ---- fill-rule corner cases ------------------------------------------------ */
@@ -485,38 +485,38 @@ static void fill_rule_edges_on_centres(void)
      * on the right (x=6) and top (y=6) edges are out: pixels 2..5 x 2..5. */
     const double sq[8] = { 2, 2, 6, 2, 6, 6, 2, 6 };
     const double sq_cw[8] = { 2, 2, 2, 6, 6, 6, 6, 2 };
-    long gid = pt_window(16, 16, 0);
-    pt_count_begin();
+    long gid = fx_window(16, 16, 0);
+    fx_count_begin();
     polygon_user(sq, 4);
     CHECK(only_rect(2, 5, 2, 5, "ccw square") == 0,
           "square on centres: want exactly pixels 2..5 x 2..5");
-    CHECK(pt_red(2, 2) == 1 && pt_red(6, 6) == 0 && pt_red(6, 2) == 0 &&
-          pt_red(2, 6) == 0, "corner pixels: bottom-left in, others out");
-    pt_count_begin();
+    CHECK(fx_red(2, 2) == 1 && fx_red(6, 6) == 0 && fx_red(6, 2) == 0 &&
+          fx_red(2, 6) == 0, "corner pixels: bottom-left in, others out");
+    fx_count_begin();
     polygon_user(sq_cw, 4);
     CHECK(only_rect(2, 5, 2, 5, "cw square") == 0,
           "the rule must not depend on the orientation");
     /* The same through the internal rasterizer. */
     {
-        pt_target pt;
+        fx_target pt;
         int32_t X[4], Y[4];
-        pt_target_init(&pt, 16, 16);
+        fx_target_init(&pt, 16, 16);
         user_to_fixed(sq, 4, X, Y);
-        pt_fill(&pt, X, Y, 4, 0);
-        CHECK(pt_count(&pt, 2, 2) == 1 && pt_count(&pt, 5, 5) == 1 &&
-              pt_count(&pt, 6, 5) == 0 && pt_count(&pt, 5, 6) == 0,
+        fx_fill(&pt, X, Y, 4, 0);
+        CHECK(fx_count(&pt, 2, 2) == 1 && fx_count(&pt, 5, 5) == 1 &&
+              fx_count(&pt, 6, 5) == 0 && fx_count(&pt, 5, 6) == 0,
               "internal rasterizer: same pixels");
-        CHECK(pt_compare_ref(&pt, X, Y, 4, 0, "square") == 0,
+        CHECK(fx_compare_ref(&pt, X, Y, 4, 0, "square") == 0,
               "internal rasterizer vs reference");
-        pt_target_free(&pt);
+        fx_target_free(&pt);
     }
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void fill_rule_vertex_on_centre(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     int32_t X[3], Y[3];
     /* Apex up on the centre of (5,9): row 9 is the top, out; the bottom
      * edge lies on row 1's centres, in from x=1 up to (not incl.) x=9. */
@@ -527,56 +527,56 @@ static void fill_rule_vertex_on_centre(void)
     const double right[6] = { 2, 1, 8, 5, 2, 9 };
     /* Apex down on the centre of (5,1): the span there is empty, out. */
     const double down[6] = { 5, 1, 9, 9, 1, 9 };
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(up, 3);
     for (int x = 0; x < 16; x++)
-        CHECK(pt_red(x, 1) == (x >= 1 && x <= 8), "apex up: row 1 pixel %d",
+        CHECK(fx_red(x, 1) == (x >= 1 && x <= 8), "apex up: row 1 pixel %d",
               x);
-    CHECK(pt_red(5, 9) == 0, "apex up: the apex pixel is on the top: out");
-    CHECK(pt_red(5, 8) == 1, "apex up: the pixel below the apex is in");
+    CHECK(fx_red(5, 9) == 0, "apex up: the apex pixel is on the top: out");
+    CHECK(fx_red(5, 8) == 1, "apex up: the pixel below the apex is in");
     user_to_fixed(up, 3, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, 3, 0, "apex up") == 0, "apex up vs reference");
+    CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex up") == 0, "apex up vs reference");
 
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(left, 3);
-    CHECK(pt_red(2, 5) == 1, "apex left on a centre: in");
-    CHECK(pt_red(1, 5) == 0, "left of the apex: out");
-    CHECK(pt_red(8, 5) == 0 && pt_red(7, 5) == 1,
+    CHECK(fx_red(2, 5) == 1, "apex left on a centre: in");
+    CHECK(fx_red(1, 5) == 0, "left of the apex: out");
+    CHECK(fx_red(8, 5) == 0 && fx_red(7, 5) == 1,
           "the vertical right edge on centres x=8: out, x=7 in");
     user_to_fixed(left, 3, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, 3, 0, "apex left") == 0,
+    CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex left") == 0,
           "apex left vs reference");
 
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(right, 3);
-    CHECK(pt_red(8, 5) == 0, "apex right on a centre: out");
-    CHECK(pt_red(7, 5) == 1, "next to the apex: in");
-    CHECK(pt_red(2, 5) == 1 && pt_red(2, 2) == 1 && pt_red(2, 9) == 0,
+    CHECK(fx_red(8, 5) == 0, "apex right on a centre: out");
+    CHECK(fx_red(7, 5) == 1, "next to the apex: in");
+    CHECK(fx_red(2, 5) == 1 && fx_red(2, 2) == 1 && fx_red(2, 9) == 0,
           "the vertical left edge on centres x=2: in below the top row");
     /* The bottom-left vertex (2,1) on a centre: both edges cross row 1
      * at x=2, the span is empty (the sample moved by (eps, eps^2) leaves
      * the wedge). */
-    CHECK(pt_red(2, 1) == 0, "bottom corner on a centre: out");
+    CHECK(fx_red(2, 1) == 0, "bottom corner on a centre: out");
     user_to_fixed(right, 3, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, 3, 0, "apex right") == 0,
+    CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex right") == 0,
           "apex right vs reference");
 
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(down, 3);
-    CHECK(pt_red(5, 1) == 0, "apex down on a centre: the span is empty");
-    CHECK(pt_red(5, 2) == 1, "just above the apex: in");
-    CHECK(pt_red(5, 9) == 0 && pt_red(4, 8) == 1,
+    CHECK(fx_red(5, 1) == 0, "apex down on a centre: the span is empty");
+    CHECK(fx_red(5, 2) == 1, "just above the apex: in");
+    CHECK(fx_red(5, 9) == 0 && fx_red(4, 8) == 1,
           "the top edge on row 9's centres: out");
     user_to_fixed(down, 3, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, 3, 0, "apex down") == 0,
+    CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex down") == 0,
           "apex down vs reference");
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void fill_rule_horizontal_vertical_edges(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     /* Edges through centres: x in [1,7), y in [2,6). */
     const double a[8] = { 1, 2, 7, 2, 7, 6, 1, 6 };
     /* Edges half-way between centres: x in [0.5,4.5) -> 1..4, y 1..3. */
@@ -588,68 +588,68 @@ static void fill_rule_horizontal_vertical_edges(void)
     /* ... and 1/256 px left of/below: they come in. */
     const double d[8] = { 3 - e, 3 - e, 8 - e, 3 - e, 8 - e, 8 - e, 3 - e,
                           8 - e };
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(a, 4);
     CHECK(only_rect(1, 6, 2, 5, "edges on centres") == 0, "edges on centres");
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(b, 4);
     CHECK(only_rect(1, 4, 1, 3, "edges between centres") == 0,
           "edges between centres");
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(c, 4);
     CHECK(only_rect(4, 8, 4, 8, "edges just past centres") == 0,
           "edges 1/256 past the centres");
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(d, 4);
     CHECK(only_rect(3, 7, 3, 7, "edges just before centres") == 0,
           "edges 1/256 before the centres");
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void fill_rule_slivers(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     /* A vertical sliver 0.8 px wide around column 3's centres. */
     const double s1[8] = { 2.6, 0, 3.4, 0, 3.4, 20, 2.6, 20 };
     /* 0.3 px wide between centres: nothing (point sampling). */
     const double s2[8] = { 2.6, 0, 2.9, 0, 2.9, 20, 2.6, 20 };
     /* A horizontal one, 1 px tall, its bottom on row 4's centres. */
     const double s3[8] = { 0, 4, 25, 4, 25, 5, 0, 5 };
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(s1, 4);
     CHECK(only_rect(3, 3, 0, 19, "sliver") == 0, "0.8 px sliver: column 3");
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(s2, 4);
-    CHECK(pt_drawn() == 0, "0.3 px sliver between centres draws nothing");
-    pt_count_begin();
+    CHECK(fx_drawn() == 0, "0.3 px sliver between centres draws nothing");
+    fx_count_begin();
     polygon_user(s3, 4);
     CHECK(only_rect(0, 24, 4, 4, "1 px sliver") == 0,
           "1 px tall sliver: exactly row 4");
     /* Two long thin triangles sharing their long edge: no pixel twice,
      * and together they cover what their union does. */
     {
-        const double t1[6] = { pt_grid(0.3), pt_grid(1.1), pt_grid(30.2),
-                               pt_grid(24.7), pt_grid(29.6), pt_grid(25.4) };
-        const double t2[6] = { pt_grid(0.3), pt_grid(1.1), pt_grid(29.6),
-                               pt_grid(25.4), pt_grid(0.1), pt_grid(1.9) };
+        const double t1[6] = { fx_grid(0.3), fx_grid(1.1), fx_grid(30.2),
+                               fx_grid(24.7), fx_grid(29.6), fx_grid(25.4) };
+        const double t2[6] = { fx_grid(0.3), fx_grid(1.1), fx_grid(29.6),
+                               fx_grid(25.4), fx_grid(0.1), fx_grid(1.9) };
         const double un[8] = { t1[0], t1[1], t1[2], t1[3], t1[4], t1[5],
                                t2[4], t2[5] };
         int32_t X[4], Y[4];
-        pt_count_begin();
+        fx_count_begin();
         polygon_user(t1, 3);
         polygon_user(t2, 3);
         user_to_fixed(un, 4, X, Y);
-        CHECK(pt_window_vs_ref(X, Y, 4, 0, "two slivers") == 0,
+        CHECK(fx_window_vs_ref(X, Y, 4, 0, "two slivers") == 0,
               "two slivers sharing an edge = their union, once each");
     }
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void fill_rule_shared_diagonal(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     /* The square [0,8) x [0,8) of centres split along the diagonal
      * through the centres (k,k): moved by (eps, eps^2) they fall below
      * the diagonal, so the lower-right triangle owns them. */
@@ -659,7 +659,7 @@ static void fill_rule_shared_diagonal(void)
      * triangle owns them. */
     const double ll[6] = { 0, 0, 8, 0, 0, 8 };
     const double ur[6] = { 8, 0, 8, 8, 0, 8 };
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(lr, 3);
     polygon_user(ul, 3);
     CHECK(only_rect(0, 7, 0, 7, "diagonal") == 0,
@@ -672,7 +672,7 @@ static void fill_rule_shared_diagonal(void)
     for (int k = 0; k < 8; k++)
         CHECK(pixel(k, k) == 0xff0000ffu, "diagonal pixel (%d,%d) belongs to "
               "the lower-right triangle: got %08x", k, k, pixel(k, k));
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(ll, 3);
     polygon_user(ur, 3);
     CHECK(only_rect(0, 7, 0, 7, "anti-diagonal") == 0,
@@ -686,63 +686,63 @@ static void fill_rule_shared_diagonal(void)
         CHECK(pixel(k, 8 - k) == 0xff00ff00u, "anti-diagonal pixel (%d,%d) "
               "belongs to the upper-right triangle: got %08x", k, 8 - k,
               pixel(k, 8 - k));
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 /* Random triangles, many of whose vertices sit exactly on pixel centres,
  * half-pixel lines or rows/columns shared with other vertices. */
-static int32_t nasty_coord(pt_rng *r, int size)
+static int32_t nasty_coord(fx_rng *r, int size)
 {
-    int32_t base = (int32_t)pt_below(r, size) * IGL_SUBPIXEL_ONE;
-    switch (pt_below(r, 4)) {
+    int32_t base = (int32_t)fx_below(r, size) * IGL_SUBPIXEL_ONE;
+    switch (fx_below(r, 4)) {
     case 0: return base + IGL_SUBPIXEL_ONE / 2;         /* a centre */
     case 1: return base;                                /* a pixel edge */
-    case 2: return base + IGL_SUBPIXEL_ONE / 2 + (pt_below(r, 2) ? 1 : -1);
-    default: return base + (int32_t)pt_below(r, IGL_SUBPIXEL_ONE);
+    case 2: return base + IGL_SUBPIXEL_ONE / 2 + (fx_below(r, 2) ? 1 : -1);
+    default: return base + (int32_t)fx_below(r, IGL_SUBPIXEL_ONE);
     }
 }
 
 static void fill_rule_random_vs_reference(void)
 {
-    pt_target pt;
-    pt_rng r;
+    fx_target pt;
+    fx_rng r;
     long bad = 0;
-    pt_target_init(&pt, 24, 24);
-    pt_seed(&r, 7);
+    fx_target_init(&pt, 24, 24);
+    fx_seed(&r, 7);
     for (int k = 0; k < 3000 && bad == 0; k++) {
-        int n = 3 + (int)pt_below(&r, 4);
+        int n = 3 + (int)fx_below(&r, 4);
         int32_t X[6], Y[6];
         char what[48];
         for (int i = 0; i < n; i++) {
             X[i] = nasty_coord(&r, 24);
-            Y[i] = pt_below(&r, 3) == 0 && i > 0 ? Y[i - 1]
+            Y[i] = fx_below(&r, 3) == 0 && i > 0 ? Y[i - 1]
                                                  : nasty_coord(&r, 24);
         }
-        pt_target_clear(&pt);
-        pt_fill(&pt, X, Y, n, 0);
+        fx_target_clear(&pt);
+        fx_fill(&pt, X, Y, n, 0);
         snprintf(what, sizeof what, "polygon %d (%d vertices)", k, n);
-        bad += pt_compare_ref(&pt, X, Y, n, 0, what);
+        bad += fx_compare_ref(&pt, X, Y, n, 0, what);
     }
     CHECK(bad == 0, "random polygons: %ld pixels differ from the reference",
           bad);
-    pt_target_free(&pt);
+    fx_target_free(&pt);
 }
 
 /* ---- subpixel positions ---------------------------------------------------- */
 
 static void subpixel_steps(void)
 {
-    pt_target pt, base;
+    fx_target pt, base;
     long bad = 0, changed = 0, shiftbad = 0;
     const int32_t X0[3] = { 3 * 256 + 17, 14 * 256 + 201, 6 * 256 + 99 };
     const int32_t Y0[3] = { 2 * 256 + 5, 7 * 256 + 77, 15 * 256 + 250 };
-    pt_target_init(&pt, 24, 24);
-    pt_target_init(&base, 24, 24);
-    pt_fill(&base, X0, Y0, 3, 0);
+    fx_target_init(&pt, 24, 24);
+    fx_target_init(&base, 24, 24);
+    fx_fill(&base, X0, Y0, 3, 0);
     for (int axis = 0; axis < 2; axis++) {
-        pt_target prev;
-        pt_target_init(&prev, 24, 24);
+        fx_target prev;
+        fx_target_init(&prev, 24, 24);
         memcpy(prev.color, base.color, sizeof(uint32_t) * 24 * 24);
         for (int k = 1; k <= 512; k++) {
             int32_t X[3], Y[3];
@@ -750,9 +750,9 @@ static void subpixel_steps(void)
                 X[i] = X0[i] + (axis == 0 ? k : 0);
                 Y[i] = Y0[i] + (axis == 1 ? k : 0);
             }
-            pt_target_clear(&pt);
-            pt_fill(&pt, X, Y, 3, 0);
-            bad += pt_compare_ref(&pt, X, Y, 3, 0, "moved triangle");
+            fx_target_clear(&pt);
+            fx_fill(&pt, X, Y, 3, 0);
+            bad += fx_compare_ref(&pt, X, Y, 3, 0, "moved triangle");
             for (int p = 0; p < 24 * 24; p++)
                 changed += pt.color[p] != prev.color[p];
             memcpy(prev.color, pt.color, sizeof(uint32_t) * 24 * 24);
@@ -763,13 +763,13 @@ static void subpixel_steps(void)
                     for (int x = 0; x < 24; x++) {
                         int sx = x - (axis == 0 ? s : 0);
                         int sy = y - (axis == 1 ? s : 0);
-                        int want = sx >= 0 && sy >= 0 ? pt_count(&base, sx, sy)
+                        int want = sx >= 0 && sy >= 0 ? fx_count(&base, sx, sy)
                                                       : 0;
-                        shiftbad += pt_count(&pt, x, y) != want;
+                        shiftbad += fx_count(&pt, x, y) != want;
                     }
             }
         }
-        pt_target_free(&prev);
+        fx_target_free(&prev);
     }
     CHECK(bad == 0, "%ld pixels differ from the reference over 1024 "
           "1/256-pixel steps", bad);
@@ -779,8 +779,8 @@ static void subpixel_steps(void)
      * far fewer than the triangle's area over 1024 steps. */
     CHECK(changed > 0 && changed < 1024 * 3, "pixel changes over the steps: "
           "%ld", changed);
-    pt_target_free(&pt);
-    pt_target_free(&base);
+    fx_target_free(&pt);
+    fx_target_free(&base);
 }
 
 static long centres_in(int64_t a, int64_t b)
@@ -795,16 +795,16 @@ static long centres_in(int64_t a, int64_t b)
 static void subpixel_rect_area(void)
 {
     enum { S = 400 };
-    pt_target pt;
-    pt_rng r;
-    pt_target_init(&pt, S, S);
-    pt_seed(&r, 8);
+    fx_target pt;
+    fx_rng r;
+    fx_target_init(&pt, S, S);
+    fx_seed(&r, 8);
     for (int k = 0; k < 24; k++) {
         int aligned = k < 8;
-        int32_t x0 = (int32_t)pt_below(&r, 100 * 256);
-        int32_t y0 = (int32_t)pt_below(&r, 100 * 256);
-        int32_t x1 = x0 + 256 * 100 + (int32_t)pt_below(&r, 190 * 256);
-        int32_t y1 = y0 + 256 * 100 + (int32_t)pt_below(&r, 190 * 256);
+        int32_t x0 = (int32_t)fx_below(&r, 100 * 256);
+        int32_t y0 = (int32_t)fx_below(&r, 100 * 256);
+        int32_t x1 = x0 + 256 * 100 + (int32_t)fx_below(&r, 190 * 256);
+        int32_t y1 = y0 + 256 * 100 + (int32_t)fx_below(&r, 190 * 256);
         long count = 0, want;
         if (aligned) {
             x0 &= ~255;
@@ -814,8 +814,8 @@ static void subpixel_rect_area(void)
         }
         {
             int32_t X[4] = { x0, x1, x1, x0 }, Y[4] = { y0, y0, y1, y1 };
-            pt_target_clear(&pt);
-            pt_fill(&pt, X, Y, 4, 0);
+            fx_target_clear(&pt);
+            fx_fill(&pt, X, Y, 4, 0);
         }
         for (int p = 0; p < S * S; p++)
             count += pt.color[p] & 0xff;
@@ -830,14 +830,14 @@ static void subpixel_rect_area(void)
                       (x1 - x0 + y1 - y0) / 256.0 + 1,
                   "rect %d: count %ld far from its area", k, count);
     }
-    pt_target_free(&pt);
+    fx_target_free(&pt);
 }
 
 /* ---- concave and self-intersecting polygons --------------------------------- */
 
 static void concave_L_U_star(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     /* Corners on pixel edges (user = edge - 0.5): areas are exact. */
     double L[12] = { 2, 2, 12, 2, 12, 5, 5, 5, 5, 12, 2, 12 };
     double U[16] = { 2, 2, 14, 2, 14, 12, 11, 12, 11, 5, 5, 5, 5, 12, 2, 12 };
@@ -847,68 +847,68 @@ static void concave_L_U_star(void)
         L[i] -= 0.5;
     for (int i = 0; i < 16; i++)
         U[i] -= 0.5;
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(L, 6);
-    CHECK(pt_drawn() == 51, "L shape: %ld pixels, want 10*3 + 3*7 = 51",
-          pt_drawn());
+    CHECK(fx_drawn() == 51, "L shape: %ld pixels, want 10*3 + 3*7 = 51",
+          fx_drawn());
     for (int y = 0; y < 32; y++)
         for (int x = 0; x < 32; x++) {
             int want = (x >= 2 && x < 12 && y >= 2 && y < 5) ||
                        (x >= 2 && x < 5 && y >= 5 && y < 12);
-            CHECK(pt_red(x, y) == want, "L: pixel (%d,%d)", x, y);
+            CHECK(fx_red(x, y) == want, "L: pixel (%d,%d)", x, y);
         }
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(U, 8);
-    CHECK(pt_drawn() == 78, "U shape: %ld pixels, want 12*3 + 2*3*7 = 78",
-          pt_drawn());
-    CHECK(pt_red(8, 8) == 0 && pt_red(3, 8) == 1 && pt_red(12, 8) == 1,
+    CHECK(fx_drawn() == 78, "U shape: %ld pixels, want 12*3 + 2*3*7 = 78",
+          fx_drawn());
+    CHECK(fx_red(8, 8) == 0 && fx_red(3, 8) == 1 && fx_red(12, 8) == 1,
           "U: the gap is empty, the arms are drawn");
     /* A pentagram: the five tips are drawn once, the pentagon in the
      * middle is covered twice by the winding and is a hole (even-odd). */
     for (int i = 0; i < 5; i++) {
         double a = PI / 2 + (2 * i) * 2 * PI / 5;
-        star[2 * i] = pt_grid(16 + 14 * cos(a));
-        star[2 * i + 1] = pt_grid(16 + 14 * sin(a));
+        star[2 * i] = fx_grid(16 + 14 * cos(a));
+        star[2 * i + 1] = fx_grid(16 + 14 * sin(a));
     }
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(star, 5);
     user_to_fixed(star, 5, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, 5, 0, "star") == 0, "star vs reference");
-    CHECK(pt_red(16, 16) == 0 && pt_red(15, 17) == 0,
+    CHECK(fx_window_vs_ref(X, Y, 5, 0, "star") == 0, "star vs reference");
+    CHECK(fx_red(16, 16) == 0 && fx_red(15, 17) == 0,
           "the star's centre is an even-odd hole");
-    CHECK(pt_red(16, 27) == 1 && pt_red(16, 8) == 0,
+    CHECK(fx_red(16, 27) == 1 && fx_red(16, 8) == 0,
           "the top tip is drawn, below the centre the bottom notch is empty");
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void concave_random_self_intersecting(void)
 {
     enum { N = 400, S = 48 };
-    pt_target pt;
-    pt_rng r;
+    fx_target pt;
+    fx_rng r;
     int32_t X[N], Y[N];
     double xy[2 * N];
     long gid;
-    pt_seed(&r, 9);
+    fx_seed(&r, 9);
     for (int i = 0; i < N; i++) {
-        xy[2 * i] = pt_grid(pt_uniform(&r, 0, S - 1));
-        xy[2 * i + 1] = pt_grid(pt_uniform(&r, 0, S - 1));
+        xy[2 * i] = fx_grid(fx_uniform(&r, 0, S - 1));
+        xy[2 * i + 1] = fx_grid(fx_uniform(&r, 0, S - 1));
     }
     user_to_fixed(xy, N, X, Y);
-    pt_target_init(&pt, S, S);
-    pt_fill(&pt, X, Y, N, 0);
-    CHECK(pt_compare_ref(&pt, X, Y, N, 0, "random 400-gon") == 0,
+    fx_target_init(&pt, S, S);
+    fx_fill(&pt, X, Y, N, 0);
+    CHECK(fx_compare_ref(&pt, X, Y, N, 0, "random 400-gon") == 0,
           "a random self-intersecting polygon: even-odd, exactly");
-    pt_target_free(&pt);
+    fx_target_free(&pt);
     /* Through the API as well (inside the window: no clip points, whose
      * rounding would move edges by up to 1/512 px). */
-    gid = pt_window(S, S, 0);
-    pt_count_begin();
+    gid = fx_window(S, S, 0);
+    fx_count_begin();
     polygon_user(xy, N);
-    CHECK(pt_window_vs_ref(X, Y, N, 0, "random 400-gon via API") == 0,
+    CHECK(fx_window_vs_ref(X, Y, N, 0, "random 400-gon via API") == 0,
           "the same through the pipeline");
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -917,23 +917,23 @@ static void circle_10000_vertices(void)
     enum { N = 10000 };
     static double xy[2 * N];
     static int32_t X[N], Y[N];
-    long gid = pt_window(100, 100, 0);
+    long gid = fx_window(100, 100, 0);
     double rad = 40;
     long drawn;
     for (int i = 0; i < N; i++) {
         double a = 2 * PI * i / N;
-        xy[2 * i] = pt_grid(49.3 + rad * cos(a));
-        xy[2 * i + 1] = pt_grid(50.1 + rad * sin(a));
+        xy[2 * i] = fx_grid(49.3 + rad * cos(a));
+        xy[2 * i + 1] = fx_grid(50.1 + rad * sin(a));
     }
-    pt_count_begin();
+    fx_count_begin();
     polygon_user(xy, N);
     user_to_fixed(xy, N, X, Y);
-    CHECK(pt_window_vs_ref(X, Y, N, 0, "circle") == 0,
+    CHECK(fx_window_vs_ref(X, Y, N, 0, "circle") == 0,
           "10,000-vertex circle vs reference");
-    drawn = pt_drawn();
+    drawn = fx_drawn();
     CHECK(fabs(drawn - PI * rad * rad) < 2 * PI * rad,
           "circle: %ld pixels, area %.0f", drawn, PI * rad * rad);
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -941,19 +941,19 @@ static void circle_10000_vertices(void)
 
 static void oldstyle_inclusive(void)
 {
-    long gid = pt_window(32, 32, 0);
-    pt_count_begin();
+    long gid = fx_window(32, 32, 0);
+    fx_count_begin();
     rectfi(0, 0, 9, 9);
     CHECK(only_rect(0, 9, 0, 9, "rectfi") == 0,
           "rectfi(0,0,9,9) fills exactly 10x10 pixels");
-    pt_count_begin();
+    fx_count_begin();
     rectf(2.0f, 3.0f, 5.0f, 7.0f);
     CHECK(only_rect(2, 5, 3, 7, "rectf") == 0, "rectf(2,3,5,7): 4x5 pixels");
-    pt_count_begin();
+    fx_count_begin();
     rectfi(9, 9, 0, 0);
     CHECK(only_rect(0, 9, 0, 9, "rectfi reversed") == 0,
           "rectfi with the corners swapped: the same 10x10");
-    pt_count_begin();
+    fx_count_begin();
     pmv2i(2, 2);
     pdr2i(7, 2);
     pdr2i(7, 7);
@@ -966,36 +966,36 @@ static void oldstyle_inclusive(void)
         const Icoord tri[3][2] = { { 1, 1 }, { 20, 5 }, { 6, 18 } };
         const double txy[6] = { 1, 1, 20, 5, 6, 18 };
         int32_t X[3], Y[3];
-        pt_count_begin();
+        fx_count_begin();
         polf2i(3, tri);
         user_to_fixed(txy, 3, X, Y);
-        CHECK(pt_window_vs_ref(X, Y, 3, 1, "polf2i") == 0,
+        CHECK(fx_window_vs_ref(X, Y, 3, 1, "polf2i") == 0,
               "polf2i: inclusive coverage");
-        CHECK(pt_red(20, 5) == 1 && pt_red(6, 18) == 1 && pt_red(1, 1) == 1,
+        CHECK(fx_red(20, 5) == 1 && fx_red(6, 18) == 1 && fx_red(1, 1) == 1,
               "polf2i: every vertex on a centre is drawn");
     }
     /* Degenerate old-style rectangles: the centres on the boundary. */
-    pt_count_begin();
+    fx_count_begin();
     rectfi(3, 3, 3, 3);
     CHECK(only_rect(3, 3, 3, 3, "point rect") == 0,
           "rectfi(3,3,3,3) draws pixel (3,3)");
-    pt_count_begin();
+    fx_count_begin();
     rectfi(2, 5, 8, 5);
     CHECK(only_rect(2, 8, 5, 5, "line rect") == 0,
           "rectfi(2,5,8,5) draws row 5, x 2..8");
     /* Adjacent old-style polygons may share pixels but leave no gap. */
-    pt_count_overlaps_begin();
+    fx_count_overlaps_begin();
     rectfi(0, 0, 4, 9);
     rectfi(4, 0, 9, 9);
     for (int y = 0; y < 10; y++)
         for (int x = 0; x < 10; x++)
-            CHECK(pt_red(x, y) == (x == 4 ? 2 : 1), "adjacent rectfi: "
-                  "pixel (%d,%d) drawn %d times", x, y, pt_red(x, y));
+            CHECK(fx_red(x, y) == (x == 4 ? 2 : 1), "adjacent rectfi: "
+                  "pixel (%d,%d) drawn %d times", x, y, fx_red(x, y));
     /* A concave old-style polygon is point sampled. */
     {
         const double Lxy[12] = { 2, 2, 12, 2, 12, 5, 5, 5, 5, 12, 2, 12 };
         int32_t X[6], Y[6];
-        pt_count_begin();
+        fx_count_begin();
         pmv2i(2, 2);
         pdr2i(12, 2);
         pdr2i(12, 5);
@@ -1004,16 +1004,16 @@ static void oldstyle_inclusive(void)
         pdr2i(2, 12);
         pclos();
         user_to_fixed(Lxy, 6, X, Y);
-        CHECK(pt_window_vs_ref(X, Y, 6, 0, "old-style L") == 0,
+        CHECK(fx_window_vs_ref(X, Y, 6, 0, "old-style L") == 0,
               "a concave pmv polygon falls back to point sampling");
     }
     /* glcompat(GLC_OLDPOLYGON, 0): point sampled like bgnpolygon. */
     glcompat(GLC_OLDPOLYGON, 0);
-    pt_count_begin();
+    fx_count_begin();
     rectfi(0, 0, 9, 9);
     CHECK(only_rect(0, 8, 0, 8, "rectfi, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: rectfi(0,0,9,9) is half-open, 9x9");
-    pt_count_begin();
+    fx_count_begin();
     pmv2i(2, 2);
     pdr2i(7, 2);
     pdr2i(7, 7);
@@ -1021,17 +1021,17 @@ static void oldstyle_inclusive(void)
     pclos();
     CHECK(only_rect(2, 6, 2, 6, "pmv, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: pmv square is 5x5");
-    pt_count_begin();
+    fx_count_begin();
     rectfi(0, 0, 4, 9);
     rectfi(4, 0, 9, 9);
     CHECK(only_rect(0, 8, 0, 8, "adjacent, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: adjacent rects share no pixel");
     glcompat(GLC_OLDPOLYGON, 1);
-    pt_count_begin();
+    fx_count_begin();
     rectfi(0, 0, 9, 9);
     CHECK(only_rect(0, 9, 0, 9, "rectfi, GLC_OLDPOLYGON 1") == 0,
           "GLC_OLDPOLYGON 1 again: inclusive");
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -1039,13 +1039,13 @@ static void oldstyle_inclusive(void)
 
 static void degenerate_polygons(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     const double line3[6] = { 1, 1, 10, 10, 20, 20 };
     const double same3[6] = { 5, 5, 5, 5, 5, 5 };
     const double back[8] = { 2, 4, 20, 4, 10, 4, 25, 4 };
     const double two[4] = { 3, 3, 20, 9 };
     double many[200];
-    pt_count_begin();
+    fx_count_begin();
     bgnpolygon();
     endpolygon();
     bgnpolygon();
@@ -1056,24 +1056,24 @@ static void degenerate_polygons(void)
     polygon_user(same3, 3);
     polygon_user(back, 4);
     for (int i = 0; i < 100; i++) {
-        many[2 * i] = pt_grid(1 + 0.25 * i);
-        many[2 * i + 1] = pt_grid(2 + 0.125 * i);
+        many[2 * i] = fx_grid(1 + 0.25 * i);
+        many[2 * i + 1] = fx_grid(2 + 0.125 * i);
     }
     polygon_user(many, 100);
-    CHECK(pt_drawn() == 0, "degenerate bgnpolygons must draw nothing, "
-          "%ld pixels drawn", pt_drawn());
+    CHECK(fx_drawn() == 0, "degenerate bgnpolygons must draw nothing, "
+          "%ld pixels drawn", fx_drawn());
     /* Repeated vertices do not change a real polygon. */
     {
         const double tri[6] = { 2, 2, 20, 4, 8, 19 };
         const double dup[12] = { 2, 2, 2, 2, 20, 4, 20, 4, 8, 19, 2, 2 };
         int32_t X[3], Y[3];
-        pt_count_begin();
+        fx_count_begin();
         polygon_user(dup, 6);
         user_to_fixed(tri, 3, X, Y);
-        CHECK(pt_window_vs_ref(X, Y, 3, 0, "duplicated vertices") == 0,
+        CHECK(fx_window_vs_ref(X, Y, 3, 0, "duplicated vertices") == 0,
               "a triangle with repeated vertices fills like the triangle");
     }
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
@@ -1147,7 +1147,7 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
     int w, h, worst = 0;
     long bad = 0, checked = 0;
     int32_t X[8], Y[8];
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     user_to_fixed(xy, n, X, Y);
     for (int i = 0; i < n; i++) {
         px[i] = xy[2 * i] + 0.5;        /* window coordinates */
@@ -1157,7 +1157,7 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
         for (int x = 0; x < w; x++) {
             double c[3];
             unsigned p = pixel(x, y);
-            if (!pt_ref_inside(X, Y, n, pt_centre(x), pt_centre(y))) {
+            if (!fx_ref_inside(X, Y, n, fx_centre(x), fx_centre(y))) {
                 if (p != 0)
                     bad++;
                 continue;
@@ -1189,11 +1189,11 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
 
 static void gouraud_quad_bilinear(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     const double rectxy[8] = { 8, 8, 56, 8, 56, 40, 8, 40 };
-    const double quadxy[8] = { pt_grid(10.2), pt_grid(5.7), pt_grid(50.6),
-                               pt_grid(12.1), pt_grid(58.3), pt_grid(50.9),
-                               pt_grid(4.4), pt_grid(40.3) };
+    const double quadxy[8] = { fx_grid(10.2), fx_grid(5.7), fx_grid(50.6),
+                               fx_grid(12.1), fx_grid(58.3), fx_grid(50.9),
+                               fx_grid(4.4), fx_grid(40.3) };
     const double col[4][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
                                { 1, 1, 1 } };
     const double one[4][3] = { { 1, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 },
@@ -1225,9 +1225,9 @@ static void gouraud_quad_bilinear(void)
 
 static void gouraud_triangle_planar(void)
 {
-    long gid = pt_window(64, 64, 0);
-    const double xy[6] = { pt_grid(3.3), pt_grid(4.1), pt_grid(60.2),
-                           pt_grid(15.6), pt_grid(22.7), pt_grid(59.4) };
+    long gid = fx_window(64, 64, 0);
+    const double xy[6] = { fx_grid(3.3), fx_grid(4.1), fx_grid(60.2),
+                           fx_grid(15.6), fx_grid(22.7), fx_grid(59.4) };
     const double col[3][3] = { { 1, 0.2, 0 }, { 0, 1, 0.4 }, { 0.3, 0, 1 } };
     double det;
     long bad = 0, checked = 0;
@@ -1269,15 +1269,15 @@ static long pixels_with(unsigned rgba)
 {
     int w, h;
     long n = 0;
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     for (long i = 0; i < (long)w * h; i++)
-        n += pt_pixels()[i] == rgba;
+        n += fx_draw_pixels()[i] == rgba;
     return n;
 }
 
 static void flat_last_vertex(void)
 {
-    long gid = pt_window(40, 40, 0);
+    long gid = fx_window(40, 40, 0);
     const unsigned c[6] = { 0xff0000ff, 0xff00ff00, 0xffff0000, 0xff00ffff,
                             0xffff00ff, 0xffffff00 };
     shademodel(FLAT);
@@ -1362,19 +1362,19 @@ static long window_vs_triangles(const double (*tri)[6], int ntri,
     int w, h;
     long bad = 0;
     int32_t X[3][3], Y[3][3];
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     for (int t = 0; t < ntri; t++)
         user_to_fixed(tri[t], 3, X[t], Y[t]);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             int want = 0;
             for (int t = 0; t < ntri; t++)
-                want += pt_ref_inside(X[t], Y[t], 3, pt_centre(x),
-                                      pt_centre(y));
-            if (pt_red(x, y) != want) {
+                want += fx_ref_inside(X[t], Y[t], 3, fx_centre(x),
+                                      fx_centre(y));
+            if (fx_red(x, y) != want) {
                 if (bad < 4)
                     test_note("%s: pixel (%d,%d) drawn %d times, want %d",
-                              what, x, y, pt_red(x, y), want);
+                              what, x, y, fx_red(x, y), want);
                 bad++;
             }
         }
@@ -1383,7 +1383,7 @@ static long window_vs_triangles(const double (*tri)[6], int ntri,
 
 static void tmesh_triangles(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     const double v[4][2] = { { 10, 10 }, { 50, 12 }, { 52, 50 }, { 8, 48 } };
     /* plain: (v0,v1,v2), (v3,v2,v1) */
     const double strip[2][6] = {
@@ -1391,14 +1391,14 @@ static void tmesh_triangles(void)
     /* swaptmesh after v1: (v0,v1,v2), (v0,v2,v3) */
     const double fan[2][6] = {
         { 10, 10, 50, 12, 52, 50 }, { 10, 10, 52, 50, 8, 48 } };
-    pt_count_overlaps_begin();
+    fx_count_overlaps_begin();
     bgntmesh();
     for (int i = 0; i < 4; i++)
         vtx(v[i][0], v[i][1]);
     endtmesh();
     CHECK(window_vs_triangles(strip, 2, "tmesh") == 0,
           "tmesh: triangles (v0,v1,v2) and (v3,v2,v1)");
-    pt_count_begin();
+    fx_count_begin();
     bgntmesh();
     vtx(v[0][0], v[0][1]);
     vtx(v[1][0], v[1][1]);
@@ -1419,33 +1419,33 @@ static void tmesh_triangles(void)
                                   { 8, 48 } };
         const double ztri[2][6] = {
             { 10, 10, 50, 12, 8, 48 }, { 52, 50, 8, 48, 50, 12 } };
-        pt_count_begin();
+        fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
             vtx(ccw[i][0], ccw[i][1]);
         endtmesh();
         CHECK(window_vs_triangles(ztri, 2, "tmesh, backface") == 0,
               "a CCW zigzag tmesh survives backface(TRUE) whole");
-        pt_count_begin();
+        fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
             vtx(cw[i][0], cw[i][1]);
         endtmesh();
-        CHECK(pt_drawn() == 0, "the CW zigzag is removed whole (%ld)",
-              pt_drawn());
+        CHECK(fx_drawn() == 0, "the CW zigzag is removed whole (%ld)",
+              fx_drawn());
     }
     backface(FALSE);
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void qstrip_quads(void)
 {
-    long gid = pt_window(64, 32, 0);
+    long gid = fx_window(64, 32, 0);
     double x[8] = { 2, 2, 20, 21, 39, 40, 60, 61 };
     double y[8] = { 3, 28, 4, 27, 2, 29, 5, 26 };
     int32_t X[4], Y[4];
-    pt_count_begin();
+    fx_count_begin();
     bgnqstrip();
     for (int i = 0; i < 8; i++)
         vtx(x[i], y[i]);
@@ -1461,19 +1461,19 @@ static void qstrip_quads(void)
         {
             int32_t OX[8], OY[8];
             user_to_fixed(outline, 8, OX, OY);
-            CHECK(pt_window_vs_ref(OX, OY, 8, 0, "qstrip") == 0,
+            CHECK(fx_window_vs_ref(OX, OY, 8, 0, "qstrip") == 0,
                   "three strip quads cover the strip's outline once");
         }
     }
     /* the second quad alone */
-    pt_count_begin();
+    fx_count_begin();
     {
         const double q[8] = { x[2], y[2], x[3], y[3], x[5], y[5], x[4], y[4] };
         polygon_user(q, 4);
         user_to_fixed(q, 4, X, Y);
     }
-    CHECK(pt_window_vs_ref(X, Y, 4, 0, "quad 2") == 0, "quad (v2,v3,v5,v4)");
-    pt_count_end();
+    CHECK(fx_window_vs_ref(X, Y, 4, 0, "quad 2") == 0, "quad (v2,v3,v5,v4)");
+    fx_count_end();
     winclose(gid);
 }
 
@@ -1481,33 +1481,33 @@ static void qstrip_quads(void)
 
 static void lines_both_ends(void)
 {
-    long gid = pt_window(32, 32, 0);
-    pt_count_begin();
-    pt_line2(2, 3, 12, 3);
+    long gid = fx_window(32, 32, 0);
+    fx_count_begin();
+    fx_line2(2, 3, 12, 3);
     CHECK(only_rect(2, 12, 3, 3, "horizontal line") == 0,
           "line (2,3)-(12,3): 11 pixels, both ends");
-    pt_count_begin();
-    pt_line2(12, 3, 2, 3);
+    fx_count_begin();
+    fx_line2(12, 3, 2, 3);
     CHECK(only_rect(2, 12, 3, 3, "reversed line") == 0,
           "reversed: the same 11 pixels");
-    pt_count_begin();
+    fx_count_begin();
     move2i(5, 1);
     draw2i(5, 20);
     CHECK(only_rect(5, 5, 1, 20, "vertical draw") == 0,
           "move/draw (5,1)-(5,20): 20 pixels");
-    pt_count_begin();
-    pt_line2(1, 1, 9, 9);
-    CHECK(pt_drawn() == 9, "diagonal (1,1)-(9,9): 9 pixels, got %ld",
-          pt_drawn());
+    fx_count_begin();
+    fx_line2(1, 1, 9, 9);
+    CHECK(fx_drawn() == 9, "diagonal (1,1)-(9,9): 9 pixels, got %ld",
+          fx_drawn());
     for (int k = 1; k <= 9; k++)
-        CHECK(pt_red(k, k) == 1, "diagonal pixel (%d,%d)", k, k);
-    pt_count_begin();
-    pt_line2(2, 2, 7, 16);
-    CHECK(pt_red(2, 2) == 1 && pt_red(7, 16) == 1 && pt_drawn() == 15,
+        CHECK(fx_red(k, k) == 1, "diagonal pixel (%d,%d)", k, k);
+    fx_count_begin();
+    fx_line2(2, 2, 7, 16);
+    CHECK(fx_red(2, 2) == 1 && fx_red(7, 16) == 1 && fx_drawn() == 15,
           "steep line (2,2)-(7,16): both ends and one pixel per row (%ld)",
-          pt_drawn());
+          fx_drawn());
     /* a closed line: the square's four sides, corners once each */
-    pt_count_begin();
+    fx_count_begin();
     blendfunction(BF_ONE, BF_ZERO);
     cpack(0x1);
     bgnclosedline();
@@ -1516,9 +1516,9 @@ static void lines_both_ends(void)
     vtx(14, 14);
     vtx(4, 14);
     endclosedline();
-    CHECK(pt_drawn() == 40, "closed 10x10 square outline: 40 pixels, "
-          "got %ld", pt_drawn());
-    CHECK(pt_red(4, 9) == 1 && pt_red(9, 14) == 1 && pt_red(9, 9) == 0,
+    CHECK(fx_drawn() == 40, "closed 10x10 square outline: 40 pixels, "
+          "got %ld", fx_drawn());
+    CHECK(fx_red(4, 9) == 1 && fx_red(9, 14) == 1 && fx_red(9, 9) == 0,
           "the closing side is drawn, the inside is not");
     /* Gouraud along a line: ends have the vertex colours */
     cpack(0);
@@ -1534,27 +1534,27 @@ static void lines_both_ends(void)
     CHECK(abs(chan(pixel(11, 25), 0) - 128) <= 1 &&
               abs(chan(pixel(11, 25), 2) - 128) <= 1,
           "Gouraud line middle: %08x", pixel(11, 25));
-    pt_count_end();
+    fx_count_end();
     winclose(gid);
 }
 
 static void points(void)
 {
-    long gid = pt_window(16, 16, 0);
-    pt_count_begin();
+    long gid = fx_window(16, 16, 0);
+    fx_count_begin();
     pnt2i(5, 6);
     CHECK(only_rect(5, 5, 6, 6, "pnt2i") == 0, "pnt2i(5,6): pixel (5,6)");
-    pt_count_begin();
+    fx_count_begin();
     bgnpoint();
     vtx(1, 1);
-    vtx(pt_grid(3.4), pt_grid(7.45));
+    vtx(fx_grid(3.4), fx_grid(7.45));
     vtx(15, 15);
     vtx(16, 3);         /* outside: nothing */
     endpoint();
-    CHECK(pt_drawn() == 3 && pt_red(1, 1) == 1 && pt_red(3, 7) == 1 &&
-              pt_red(15, 15) == 1, "bgnpoint: three pixels (%ld)",
-          pt_drawn());
-    pt_count_end();
+    CHECK(fx_drawn() == 3 && fx_red(1, 1) == 1 && fx_red(3, 7) == 1 &&
+              fx_red(15, 15) == 1, "bgnpoint: three pixels (%ld)",
+          fx_drawn());
+    fx_count_end();
     winclose(gid);
 }
 

@@ -24,7 +24,7 @@
 
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #define W 67
 #define H 53
@@ -56,96 +56,96 @@ struct scene {
 
 /* ---- random scenes --------------------------------------------------- */
 
-static double unit(pt_rng *r)
+static double unit(fx_rng *r)
 {
-    return pt_uniform(r, 0.0, 1.0);
+    return fx_uniform(r, 0.0, 1.0);
 }
 
 /* A fixed-point coordinate from a margin outside the clip to past it,
  * sometimes on a pixel centre or edge, sometimes far outside. */
-static int32_t coord(pt_rng *r, int lo, int hi)
+static int32_t coord(fx_rng *r, int lo, int hi)
 {
     int64_t v;
-    if (pt_below(r, 20) == 0)
-        return (int32_t)(pt_below(r, 2) ? 100000 : -100000) * 256;
-    v = (int64_t)(lo - 12 + pt_below(r, hi - lo + 25)) * IGL_SUBPIXEL_ONE;
-    switch (pt_below(r, 4)) {
+    if (fx_below(r, 20) == 0)
+        return (int32_t)(fx_below(r, 2) ? 100000 : -100000) * 256;
+    v = (int64_t)(lo - 12 + fx_below(r, hi - lo + 25)) * IGL_SUBPIXEL_ONE;
+    switch (fx_below(r, 4)) {
     case 0: return (int32_t)(v + IGL_SUBPIXEL_ONE / 2);
     case 1: return (int32_t)v;
-    default: return (int32_t)(v + pt_below(r, IGL_SUBPIXEL_ONE));
+    default: return (int32_t)(v + fx_below(r, IGL_SUBPIXEL_ONE));
     }
 }
 
-static double depth_value(pt_rng *r)
+static double depth_value(fx_rng *r)
 {
-    if (pt_below(r, 16) == 0)
-        return pt_below(r, 2) ? 3e7 : -3e7;     /* clamped at the edges */
-    return pt_uniform(r, -0x800000, 0x7fffff);
+    if (fx_below(r, 16) == 0)
+        return fx_below(r, 2) ? 3e7 : -3e7;     /* clamped at the edges */
+    return fx_uniform(r, -0x800000, 0x7fffff);
 }
 
-static void random_color(pt_rng *r, float c[4], const struct igl_raster_mode *m)
+static void random_color(fx_rng *r, float c[4], const struct igl_raster_mode *m)
 {
     for (int k = 0; k < 4; k++)
-        c[k] = (float)pt_uniform(r, -0.1, 1.1);
+        c[k] = (float)fx_uniform(r, -0.1, 1.1);
     if (m->index)
-        c[0] = (float)pt_uniform(r, 0, (double)m->planes + 2);
+        c[0] = (float)fx_uniform(r, 0, (double)m->planes + 2);
 }
 
-static void random_mode(pt_rng *r, struct prim *p)
+static void random_mode(fx_rng *r, struct prim *p)
 {
     struct igl_raster_mode *m = &p->m;
     memset(m, 0, sizeof *m);
-    m->flat = pt_below(r, 3) == 0;
+    m->flat = fx_below(r, 3) == 0;
     m->blend_src = BF_ONE;
     m->blend_dst = BF_ZERO;
     m->zfunc = ZF_LEQUAL;
-    switch (pt_below(r, 3)) {
+    switch (fx_below(r, 3)) {
     case 0: break;                              /* no z test */
     case 1:                                     /* the fast z loops */
         m->ztest = 1;
         m->zwrite = 1;
-        m->zfunc = pt_below(r, 2) ? ZF_LEQUAL : ZF_LESS;
+        m->zfunc = fx_below(r, 2) ? ZF_LEQUAL : ZF_LESS;
         break;
     default:                                    /* any z function */
         m->ztest = 1;
-        m->zwrite = (int)pt_below(r, 2);
-        m->zfunc = (int)pt_below(r, 8);
+        m->zwrite = (int)fx_below(r, 2);
+        m->zfunc = (int)fx_below(r, 8);
         break;
     }
     /* Half the primitives take the fast span loops; the rest add one or
      * more of what sends them to the general loop. */
-    if (pt_below(r, 2) == 0)
+    if (fx_below(r, 2) == 0)
         return;
-    if (pt_below(r, 4) == 0) {
+    if (fx_below(r, 4) == 0) {
         static const int factors[] = { BF_ZERO, BF_ONE, BF_DC, BF_MDC,
                                        BF_SA, BF_MSA, BF_DA, BF_MDA };
-        m->blend_src = factors[pt_below(r, 8)];
-        m->blend_dst = factors[pt_below(r, 8)];
+        m->blend_src = factors[fx_below(r, 8)];
+        m->blend_dst = factors[fx_below(r, 8)];
     }
-    if (pt_below(r, 5) == 0) {
+    if (fx_below(r, 5) == 0) {
         m->logicop_on = 1;
-        m->logicop = (int)pt_below(r, 16);
+        m->logicop = (int)fx_below(r, 16);
     }
-    if (pt_below(r, 5) == 0)
-        m->keepmask = (uint32_t)pt_next(r);
-    if (pt_below(r, 3) == 0) {
-        m->pattern_size = pt_below(r, 2) ? 16 : 32;
+    if (fx_below(r, 5) == 0)
+        m->keepmask = (uint32_t)fx_next(r);
+    if (fx_below(r, 3) == 0) {
+        m->pattern_size = fx_below(r, 2) ? 16 : 32;
         for (int k = 0; k < 64; k++)
-            p->pattern[k] = (unsigned short)pt_next(r);
+            p->pattern[k] = (unsigned short)fx_next(r);
     }
-    if (pt_below(r, 5) == 0) {
+    if (fx_below(r, 5) == 0) {
         m->index = 1;
-        m->planes = pt_below(r, 2) ? 0xfff : 0xff;
+        m->planes = fx_below(r, 2) ? 0xfff : 0xff;
     }
-    p->two_buffers = pt_below(r, 5) == 0;
+    p->two_buffers = fx_below(r, 5) == 0;
 }
 
-static void random_polygon(pt_rng *r, struct prim *p,
+static void random_polygon(fx_rng *r, struct prim *p,
                            const struct igl_rect *clip)
 {
-    int shape = (int)pt_below(r, 4);
+    int shape = (int)fx_below(r, 4);
     p->kind = POLYGON;
-    p->m.inclusive = pt_below(r, 3) == 0;
+    p->m.inclusive = fx_below(r, 3) == 0;
     if (shape == 0 || shape == 1) {            /* triangles, quads */
         p->n = 3 + shape;
         for (int i = 0; i < p->n; i++) {
@@ -153,20 +153,20 @@ static void random_polygon(pt_rng *r, struct prim *p,
             p->Y[i] = coord(r, clip->bottom, clip->top);
         }
     } else if (shape == 2) {                    /* convex n-gon */
-        double cx = pt_uniform(r, clip->left, clip->right);
-        double cy = pt_uniform(r, clip->bottom, clip->top);
-        double rad = pt_uniform(r, 1, 40), a0 = pt_uniform(r, 0, 6.283);
-        p->n = 5 + (int)pt_below(r, 5);
+        double cx = fx_uniform(r, clip->left, clip->right);
+        double cy = fx_uniform(r, clip->bottom, clip->top);
+        double rad = fx_uniform(r, 1, 40), a0 = fx_uniform(r, 0, 6.283);
+        p->n = 5 + (int)fx_below(r, 5);
         for (int i = 0; i < p->n; i++) {
             double a = a0 + 6.2831853 * i / p->n;
             p->X[i] = igl_raster_snap((float)(cx + rad * cos(a)));
             p->Y[i] = igl_raster_snap((float)(cy + rad * sin(a)));
         }
     } else {                                    /* anything: the edge table */
-        p->n = 4 + (int)pt_below(r, 6);
+        p->n = 4 + (int)fx_below(r, 6);
         for (int i = 0; i < p->n; i++) {
             p->X[i] = coord(r, clip->left, clip->right);
-            p->Y[i] = pt_below(r, 4) == 0 && i > 0
+            p->Y[i] = fx_below(r, 4) == 0 && i > 0
                           ? p->Y[i - 1]
                           : coord(r, clip->bottom, clip->top);
         }
@@ -178,10 +178,10 @@ static void random_polygon(pt_rng *r, struct prim *p,
     random_color(r, p->m.flat_color, &p->m);
 }
 
-static void random_line(pt_rng *r, struct prim *p, const struct igl_rect *clip)
+static void random_line(fx_rng *r, struct prim *p, const struct igl_rect *clip)
 {
     p->kind = LINE;
-    p->width = 1 + (int)pt_below(r, 4);
+    p->width = 1 + (int)fx_below(r, 4);
     for (int e = 0; e < 2; e++) {
         p->X[e] = coord(r, clip->left, clip->right);
         p->Y[e] = coord(r, clip->bottom, clip->top);
@@ -189,20 +189,20 @@ static void random_line(pt_rng *r, struct prim *p, const struct igl_rect *clip)
         random_color(r, p->c[e], &p->m);
     }
     random_color(r, p->m.flat_color, &p->m);
-    if (pt_below(r, 2)) {
-        p->m.linestyle = (unsigned short)pt_next(r);
-        p->m.lsrepeat = 1 + (int)pt_below(r, 3);
-        p->m.ls_phase = (int64_t)pt_below(r, 100);
-        p->m.lsbackup = (int)pt_below(r, 2);
-        if (pt_below(r, 2)) {
+    if (fx_below(r, 2)) {
+        p->m.linestyle = (unsigned short)fx_next(r);
+        p->m.lsrepeat = 1 + (int)fx_below(r, 3);
+        p->m.ls_phase = (int64_t)fx_below(r, 100);
+        p->m.lsbackup = (int)fx_below(r, 2);
+        if (fx_below(r, 2)) {
             p->m.ls_origin_set = 1;
-            p->m.ls_origin[0] = p->X[0] / 256.0 - pt_uniform(r, 0, 30);
-            p->m.ls_origin[1] = p->Y[0] / 256.0 - pt_uniform(r, 0, 30);
+            p->m.ls_origin[0] = p->X[0] / 256.0 - fx_uniform(r, 0, 30);
+            p->m.ls_origin[1] = p->Y[0] / 256.0 - fx_uniform(r, 0, 30);
         }
     }
 }
 
-static void random_point(pt_rng *r, struct prim *p, const struct igl_rect *clip)
+static void random_point(fx_rng *r, struct prim *p, const struct igl_rect *clip)
 {
     p->kind = POINT;
     p->X[0] = coord(r, clip->left, clip->right);
@@ -212,7 +212,7 @@ static void random_point(pt_rng *r, struct prim *p, const struct igl_rect *clip)
     random_color(r, p->m.flat_color, &p->m);
 }
 
-static struct scene random_scene(pt_rng *r, int n, const struct igl_rect *clip)
+static struct scene random_scene(fx_rng *r, int n, const struct igl_rect *clip)
 {
     struct scene s;
     s.n = n;
@@ -223,13 +223,13 @@ static struct scene random_scene(pt_rng *r, int n, const struct igl_rect *clip)
     }
     for (int i = 0; i < n; i++) {
         struct prim *p = &s.prims[i];
-        int kind = (int)pt_below(r, 10);
-        if (i > 0 && pt_below(r, 8) == 0 && s.prims[i - 1].kind == POLYGON) {
+        int kind = (int)fx_below(r, 10);
+        if (i > 0 && fx_below(r, 8) == 0 && s.prims[i - 1].kind == POLYGON) {
             /* the same polygon again at the same depth: ZF_EQUAL and
              * friends meet their own depths */
             *p = s.prims[i - 1];
             p->m.ztest = 1;
-            p->m.zfunc = (int)pt_below(r, 8);
+            p->m.zfunc = (int)fx_below(r, 8);
             p->m.flat = !p->m.flat;
             continue;
         }
@@ -281,12 +281,12 @@ static void draw_scene(const struct scene *s, struct buffers *b,
     }
 }
 
-static void random_start(pt_rng *r, struct buffers *b)
+static void random_start(fx_rng *r, struct buffers *b)
 {
     for (size_t i = 0; i < NPIX; i++) {
-        b->color[0][i] = (uint32_t)pt_next(r);
-        b->color[1][i] = (uint32_t)pt_next(r);
-        b->z[i] = (int32_t)pt_uniform(r, -0x800000, 0x7fffff);
+        b->color[0][i] = (uint32_t)fx_next(r);
+        b->color[1][i] = (uint32_t)fx_next(r);
+        b->z[i] = (int32_t)fx_uniform(r, -0x800000, 0x7fffff);
     }
 }
 
@@ -331,12 +331,12 @@ static long changed_pixels(const struct buffers *a, const struct buffers *b)
 
 /* Cuts [lo, hi] at ncut random places: cuts[0..ncut+1], cuts[0] = lo,
  * cuts[ncut+1] = hi + 1, increasing. */
-static int random_cuts(pt_rng *r, int lo, int hi, int ncut, int *cuts)
+static int random_cuts(fx_rng *r, int lo, int hi, int ncut, int *cuts)
 {
     int n = 1;
     cuts[0] = lo;
     for (int k = 0; k < ncut; k++) {
-        int c = lo + 1 + (int)pt_below(r, hi - lo);
+        int c = lo + 1 + (int)fx_below(r, hi - lo);
         int q = n;
         while (q > 1 && cuts[q - 1] > c) {
             cuts[q] = cuts[q - 1];
@@ -362,10 +362,10 @@ static long check_scene(uint64_t seed, int nprims, const struct igl_rect *clip,
     static struct buffers start, want, got;
     struct igl_raster_work work = { NULL, 0 };
     struct igl_rect full = *clip;
-    pt_rng r;
+    fx_rng r;
     long bad = 0;
     char what[64];
-    pt_seed(&r, seed);
+    fx_seed(&r, seed);
     struct scene s = random_scene(&r, nprims, clip);
     random_start(&r, &start);
     want = start;
@@ -374,8 +374,8 @@ static long check_scene(uint64_t seed, int nprims, const struct igl_rect *clip,
     snprintf(what, sizeof what, "scene %llu", (unsigned long long)seed);
     for (int part = 0; part < partitions && bad == 0; part++) {
         int xc[16], yc[16];
-        int nx = random_cuts(&r, -4, W + 3, (int)pt_below(&r, 8), xc);
-        int ny = random_cuts(&r, -4, H + 3, (int)pt_below(&r, 8), yc);
+        int nx = random_cuts(&r, -4, W + 3, (int)fx_below(&r, 8), xc);
+        int ny = random_cuts(&r, -4, H + 3, (int)fx_below(&r, 8), yc);
         for (int ty = 0; ty < ny; ty++)
             for (int tx = 0; tx < nx; tx++) {
                 struct igl_rect tile = { xc[tx], xc[tx + 1] - 1, yc[ty],
@@ -387,7 +387,7 @@ static long check_scene(uint64_t seed, int nprims, const struct igl_rect *clip,
     }
     for (int k = 0; k < 8 && bad == 0; k++) {
         struct igl_rect tile;
-        int x = (int)pt_below(&r, W + 8) - 4, y = (int)pt_below(&r, H + 8) - 4;
+        int x = (int)fx_below(&r, W + 8) - 4, y = (int)fx_below(&r, H + 8) - 4;
         switch (k % 4) {
         case 0: tile = (struct igl_rect){ x, x, y, y }; break;
         case 1: tile = (struct igl_rect){ -4, W + 3, y, y }; break;
@@ -451,10 +451,10 @@ static void tiles_ship_like_frame(void)
     static struct buffers start, want, got;
     const struct igl_rect clip = { 0, W - 1, 0, H - 1 };
     struct igl_raster_work work = { NULL, 0 };
-    pt_rng r;
+    fx_rng r;
     long bad = 0;
     struct scene s;
-    pt_seed(&r, 4242);
+    fx_seed(&r, 4242);
     s.n = 400;
     s.prims = calloc((size_t)s.n, sizeof *s.prims);
     if (!s.prims)
@@ -480,12 +480,12 @@ static void tiles_ship_like_frame(void)
             }
             continue;
         }
-        double cx = pt_uniform(&r, -3, W + 3), cy = pt_uniform(&r, -3, H + 3);
-        p->n = 3 + (int)pt_below(&r, 2);
+        double cx = fx_uniform(&r, -3, W + 3), cy = fx_uniform(&r, -3, H + 3);
+        p->n = 3 + (int)fx_below(&r, 2);
         for (int k = 0; k < p->n; k++) {
-            p->X[k] = igl_raster_snap((float)(cx + pt_uniform(&r, -4, 4)));
-            p->Y[k] = igl_raster_snap((float)(cy + pt_uniform(&r, -4, 4)));
-            p->z[k] = pt_uniform(&r, -0x800000, 0x7f0000);
+            p->X[k] = igl_raster_snap((float)(cx + fx_uniform(&r, -4, 4)));
+            p->Y[k] = igl_raster_snap((float)(cy + fx_uniform(&r, -4, 4)));
+            p->z[k] = fx_uniform(&r, -0x800000, 0x7f0000);
             for (int q = 0; q < 4; q++)
                 p->c[k][q] = (float)unit(&r);
         }

@@ -11,13 +11,13 @@
 
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 static int lit(int x, int y)
 {
     int w, h;
-    pt_size(&w, &h);
-    return pt_pixels()[(size_t)y * w + x] != 0;
+    fx_size(&w, &h);
+    return fx_draw_pixels()[(size_t)y * w + x] != 0;
 }
 
 /* Whether (x, y) lies on one of the segments the walk below draws. */
@@ -33,7 +33,7 @@ static int on_walk(int x, int y)
 
 static void relative_walk(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     long wrong = 0;
     cpack(0xffffffff);
     move2i(2, 2);
@@ -61,7 +61,7 @@ static void relative_walk(void)
  * rmvi(0, 0, 2) from there lies in front of it. */
 static void relative_depth(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     ortho(-0.5f, 15.5f, -0.5f, 15.5f, -10.0f, 10.0f);
     zbuffer(TRUE);
     zclear();
@@ -72,16 +72,16 @@ static void relative_depth(void)
     move(8.0f, 0.0f, 0.0f);
     rmvs(0, 0, -1);                     /* further away: z = -1 */
     rdrs(0, 15, 0);                     /* green, behind the red */
-    CHECK(pt_rgba(8, 8) == 0xff0000ffu, "the red line in front: %08x",
-          pt_rgba(8, 8));
-    CHECK(pt_rgba(8, 3) == 0xff00ff00u, "the green line elsewhere: %08x",
-          pt_rgba(8, 3));
+    CHECK(fx_rgba(8, 8) == 0xff0000ffu, "the red line in front: %08x",
+          fx_rgba(8, 8));
+    CHECK(fx_rgba(8, 3) == 0xff00ff00u, "the green line elsewhere: %08x",
+          fx_rgba(8, 3));
     cpack(0xffff0000);
     move(4.0f, 0.0f, -1.0f);
     rmvi(0, 0, 2);                      /* nearer: z = +1 */
     rdri(0, 15, 0);                     /* blue, in front of the red */
-    CHECK(pt_rgba(4, 8) == 0xffff0000u, "the blue line in front: %08x",
-          pt_rgba(4, 8));
+    CHECK(fx_rgba(4, 8) == 0xffff0000u, "the blue line in front: %08x",
+          fx_rgba(4, 8));
     winclose(gid);
 }
 

@@ -28,7 +28,7 @@
 /* A fresh empty directory for one case. */
 static const char *case_dir(const char *name)
 {
-    return fx_case_dir("render-cli", name);
+    return test_case_dir("render-cli", name);
 }
 
 static const char *join(const char *dir, const char *name)
@@ -57,7 +57,7 @@ static void write_text(const char *path, const char *text)
  * output (stdout and stderr) in *out, malloc'd. */
 static int run(const char *args, char **out)
 {
-    return fx_irisrender(args, out);
+    return test_irisrender(args, out);
 }
 
 static int exists(const char *path)
@@ -294,8 +294,8 @@ static void test_animation(void)
     CHECK(strstr(out, "f_000.png .. ") != NULL, "summary '%s'", out);
     CHECK(!strchr(out, '\r'), "a progress line without a terminal");
     free(out);
-    CHECK(strcmp(fx_listing(dir), "a.scene f_000.png f_001.png f_002.png") == 0,
-          "files: %s", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "a.scene f_000.png f_001.png f_002.png") == 0,
+          "files: %s", test_listing(dir));
     for (k = 0; k < 3; k++) {
         int w = 0, h = 0;
         long n = 0;
@@ -327,8 +327,8 @@ static void test_animation_numbers_frames_itself(void)
              join(dir, "anim.exr"));
     rc = run(args, &out);
     CHECK(rc == 0, "exit %d: %s", rc, out);
-    CHECK(strcmp(fx_listing(dir), "a.scene anim_0000.exr anim_0001.exr") == 0,
-          "files: %s", fx_listing(dir));
+    CHECK(strcmp(test_listing(dir), "a.scene anim_0000.exr anim_0001.exr") == 0,
+          "files: %s", test_listing(dir));
     free(out);
 }
 
@@ -423,8 +423,8 @@ static void test_errors_leave_nothing(void)
               c->status, out);
         CHECK(strstr(out, c->message) != NULL, "%s: '%s' lacks '%s'",
               c->name, out, c->message);
-        CHECK(strcmp(fx_listing(dir), want) == 0, "%s: left '%s'", c->name,
-              fx_listing(dir));
+        CHECK(strcmp(test_listing(dir), want) == 0, "%s: left '%s'", c->name,
+              test_listing(dir));
         free(out);
     }
 }
@@ -449,8 +449,8 @@ static void test_failed_animation_writes_nothing(void)
     CHECK(strstr(out, "1 of 3 frames rendered; no file written, existing "
                       "files unchanged") != NULL,
           "no summary of the failure: '%s'", out);
-    CHECK(strcmp(fx_listing(join(dir, "f0")), "") == 0, "f0 holds '%s'",
-          fx_listing(join(dir, "f0")));
+    CHECK(strcmp(test_listing(join(dir, "f0")), "") == 0, "f0 holds '%s'",
+          test_listing(join(dir, "f0")));
     CHECK(!exists(join(dir, "f1")), "f1 created");
     free(out);
 }

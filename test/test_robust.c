@@ -16,7 +16,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <math.h>
 #include <signal.h>
@@ -53,7 +53,7 @@ static int named_once(const char *name)
 {
     char key[96];
     snprintf(key, sizeof key, "irisgl: %s: ", name);
-    return pt_warnings_with(key) == 1;
+    return fx_warn_find(key) == 1;
 }
 
 /* ---- before winopen ----------------------------------------------------------- */
@@ -79,7 +79,7 @@ static void before_winopen(void)
     unsigned long px[4] = { 0 };
     long before = irisgl_warning_count(), x = -1, y = -1;
     char missing[1024] = "";
-    pt_warnings_start();
+    fx_warn_begin();
     CHECK(winget() == 0, "no window yet");
     for (int rep = 0; rep < 2; rep++) {
         bgnpolygon();
@@ -130,7 +130,7 @@ static void before_winopen(void)
         blendfunction(BF_ONE, BF_ZERO);
         frontbuffer(TRUE);
     }
-    pt_warnings_stop();
+    fx_warn_end();
     for (int i = 0; i < NNAMES; i++)
         if (!named_once(names[i]) && strlen(missing) + 40 < sizeof missing) {
             strcat(missing, " ");
@@ -147,7 +147,7 @@ static void before_winopen(void)
           irisgl_warning_count() - before, 2 * NNAMES);
     /* one line per kind: no message twice */
     {
-        const char *p = pt_warnings();
+        const char *p = fx_warn_text();
         int dup = 0;
         while (*p) {
             const char *e = strchr(p, '\n');
@@ -157,14 +157,14 @@ static void before_winopen(void)
                 n = sizeof line - 1;
             memcpy(line, p, n);
             line[n] = 0;
-            if (pt_warnings_with(line) != 1)
+            if (fx_warn_find(line) != 1)
                 dup++;
             p += n + (e ? 1 : 0);
         }
         CHECK(dup == 0, "%d warnings printed more than once", dup);
     }
     if (missing[0])
-        test_note("warnings seen:\n%s", pt_warnings());
+        test_note("warnings seen:\n%s", fx_warn_text());
 }
 
 /* ---- misuse: one warning naming the call, then ignored ------------------------ */
@@ -179,12 +179,12 @@ static struct misuse_result thrice(void (*f)(void))
 {
     struct misuse_result r;
     long before = irisgl_warning_count();
-    pt_warnings_start();
+    fx_warn_begin();
     f();
     f();
     f();
-    pt_warnings_stop();
-    r.messages = pt_nwarnings();
+    fx_warn_end();
+    r.messages = fx_warn_lines();
     r.counted = irisgl_warning_count() - before;
     return r;
 }
@@ -194,7 +194,7 @@ static struct misuse_result thrice(void (*f)(void))
         struct misuse_result r_ = thrice(fn);                               \
         CHECK(r_.messages == 1 && named_once(name),                         \
               "%s: want one warning naming %s, got %d:\n%s", #fn, name,     \
-              r_.messages, pt_warnings());                                  \
+              r_.messages, fx_warn_text());                                  \
         CHECK(r_.counted == 3, "%s: three calls must count three warnings " \
               "(%ld)", #fn, r_.counted);                                    \
     } while (0)
@@ -228,13 +228,13 @@ static void m_lmdef_bad(void)
 
 static void misuse_one_warning_each(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     Matrix before, after;
     EXPECT_ONE(m_vertex_outside, "v3f");
     EXPECT_ONE(m_pdr_no_pmv, "pdr");
     EXPECT_ONE(m_pclos_no_pmv, "pclos");
     EXPECT_ONE(m_endpolygon_alone, "endpolygon");
-    CHECK(pt_drawn() == 0, "the misused calls drew nothing (%ld)", pt_drawn());
+    CHECK(fx_drawn() == 0, "the misused calls drew nothing (%ld)", fx_drawn());
     getmatrix(before);
     EXPECT_ONE(m_popmatrix_empty, "popmatrix");
     getmatrix(after);
@@ -264,44 +264,44 @@ static void misuse_one_warning_each(void)
     /* The ignored calls left a working state: this still draws. */
     blank();
     rectfi(2, 2, 5, 5);
-    CHECK(pt_drawn() == 16, "after the misuse rectfi still draws 4x4 (%ld)",
-          pt_drawn());
+    CHECK(fx_drawn() == 16, "after the misuse rectfi still draws 4x4 (%ld)",
+          fx_drawn());
     winclose(gid);
 }
 
 static void matrix_stack_overflow(void)
 {
-    long gid = pt_window(16, 16, 0);
+    long gid = fx_window(16, 16, 0);
     Matrix m0, m1;
     long before = irisgl_warning_count();
     int msgs;
     translate(1, 2, 3);
     getmatrix(m0);
-    pt_warnings_start();
+    fx_warn_begin();
     /* MATRIXSTACKDEPTH 32: 31 pushes fit on top of the first entry */
     for (int i = 0; i < MATRIXSTACKDEPTH + 3; i++) {
         pushmatrix();
         translate(1, 0, 0);
     }
-    msgs = pt_nwarnings();
+    msgs = fx_warn_lines();
     CHECK(msgs == 1 && named_once("pushmatrix"), "overflow: one warning "
-          "naming pushmatrix (%d):\n%s", msgs, pt_warnings());
+          "naming pushmatrix (%d):\n%s", msgs, fx_warn_text());
     CHECK(irisgl_warning_count() - before == 4, "four pushes too many "
           "counted (%ld)", irisgl_warning_count() - before);
     for (int i = 0; i < MATRIXSTACKDEPTH - 1; i++)
         popmatrix();
-    pt_warnings_stop();
+    fx_warn_end();
     getmatrix(m1);
     CHECK(!memcmp(m0, m1, sizeof m0), "after the overflow the 31 pops are "
           "back at the first matrix");
-    CHECK(pt_nwarnings() == 1, "the 31 pops that fit do not warn");
+    CHECK(fx_warn_lines() == 1, "the 31 pops that fit do not warn");
     /* and the viewport stack (VPSTACKDEPTH 8) */
-    pt_warnings_start();
+    fx_warn_begin();
     for (int i = 0; i < VPSTACKDEPTH + 2; i++)
         pushviewport();
-    pt_warnings_stop();
-    CHECK(pt_nwarnings() == 1 && named_once("pushviewport"), "viewport "
-          "stack overflow: one warning (%d)", pt_nwarnings());
+    fx_warn_end();
+    CHECK(fx_warn_lines() == 1 && named_once("pushviewport"), "viewport "
+          "stack overflow: one warning (%d)", fx_warn_lines());
     winclose(gid);
 }
 
@@ -320,16 +320,16 @@ static void tri(double ax, double ay, double bx, double by, double cx,
 static void nan_inf_huge_vertices(void)
 {
     const double bad[] = { NAN, INFINITY, -INFINITY };
-    long gid = pt_window(64, 48, 0);
-    pt_warnings_start();
+    long gid = fx_window(64, 48, 0);
+    fx_warn_begin();
     for (int b = 0; b < 3; b++)
         for (int pos = 0; pos < 6; pos++) {
             double c[6] = { 10, 10, 50, 12, 30, 40 };
             c[pos] = bad[b];
             blank();
             tri(c[0], c[1], c[2], c[3], c[4], c[5]);
-            CHECK(pt_drawn() == 0, "a triangle with %g in coordinate %d is "
-                  "dropped (%ld pixels)", bad[b], pos, pt_drawn());
+            CHECK(fx_drawn() == 0, "a triangle with %g in coordinate %d is "
+                  "dropped (%ld pixels)", bad[b], pos, fx_drawn());
             blank();
             bgnline();
             vtx2(c[0], c[1]);
@@ -340,8 +340,8 @@ static void nan_inf_huge_vertices(void)
             vtx2(c[pos & ~1], c[pos | 1]);
             endpoint();
             pnt2(c[pos & ~1], c[pos | 1]);
-            CHECK(pt_drawn() <= 64, "lines/points with %g: only the finite "
-                  "segment (%ld)", bad[b], pt_drawn());
+            CHECK(fx_drawn() <= 64, "lines/points with %g: only the finite "
+                  "segment (%ld)", bad[b], fx_drawn());
         }
     /* w = NaN, w = inf */
     blank();
@@ -355,49 +355,49 @@ static void nan_inf_huge_vertices(void)
     vtx4(50, 10, 0, 1);
     vtx4(30, 40, 0, 1);
     endpolygon();
-    CHECK(pt_drawn() == 0, "w = NaN or inf: dropped (%ld)", pt_drawn());
+    CHECK(fx_drawn() == 0, "w = NaN or inf: dropped (%ld)", fx_drawn());
     /* (0,0) (1e30,0) (0,1e30): everything from the centre of pixel
      * (0,0) up and right - the whole window (its left and bottom edges
      * lie on centres and are in). */
     blank();
     tri(0, 0, 1e30, 0, 0, 1e30);
-    CHECK(pt_drawn() == 64 * 48, "1e30 triangle covers the window: %ld",
-          pt_drawn());
+    CHECK(fx_drawn() == 64 * 48, "1e30 triangle covers the window: %ld",
+          fx_drawn());
     blank();
     tri(0, 0, -1e30, 0, 0, -1e30);
-    CHECK(pt_drawn() == 0, "-1e30 triangle is below and left: %ld", pt_drawn());
+    CHECK(fx_drawn() == 0, "-1e30 triangle is below and left: %ld", fx_drawn());
     blank();
     tri(-1e30, -1e30, 1e30, -1e30, 0, 1e30);
-    CHECK(pt_drawn() == 64 * 48, "+-1e30 triangle covers the window: %ld",
-          pt_drawn());
+    CHECK(fx_drawn() == 64 * 48, "+-1e30 triangle covers the window: %ld",
+          fx_drawn());
     blank();
     tri(1e38, 1e38, -1e38, 1e38, 0, -1e38);
-    CHECK(pt_drawn() == 64 * 48, "+-1e38 triangle covers the window: %ld",
-          pt_drawn());
+    CHECK(fx_drawn() == 64 * 48, "+-1e38 triangle covers the window: %ld",
+          fx_drawn());
     /* lines: (0,0)-(1e30,1e30) is the diagonal, (-1e30,5)-(1e30,5) a row */
     blank();
-    pt_line2(0, 0, 1e30, 1e30);
+    fx_line2(0, 0, 1e30, 1e30);
     {
         long diag = 0;
         for (int k = 0; k < 48; k++)
-            diag += pt_pixels()[k * 64 + k] != 0;
-        CHECK(diag == 48 && pt_drawn() == 48, "1e30 diagonal: %ld on it, %ld "
-              "drawn", diag, pt_drawn());
+            diag += fx_draw_pixels()[k * 64 + k] != 0;
+        CHECK(diag == 48 && fx_drawn() == 48, "1e30 diagonal: %ld on it, %ld "
+              "drawn", diag, fx_drawn());
     }
     blank();
-    pt_line2(-1e30, 5, 1e30, 5);
+    fx_line2(-1e30, 5, 1e30, 5);
     {
         long row = 0;
         for (int x = 0; x < 64; x++)
-            row += pt_pixels()[5 * 64 + x] != 0;
-        CHECK(row == 64 && pt_drawn() == 64, "1e30 horizontal line: row 5 "
-              "(%ld, %ld drawn)", row, pt_drawn());
+            row += fx_draw_pixels()[5 * 64 + x] != 0;
+        CHECK(row == 64 && fx_drawn() == 64, "1e30 horizontal line: row 5 "
+              "(%ld, %ld drawn)", row, fx_drawn());
     }
     blank();
     pnt2(1e30f, 5);
     pnt2(-1e30f, 5);
     pnt2(5, 1e30f);
-    CHECK(pt_drawn() == 0, "points at 1e30 draw nothing");
+    CHECK(fx_drawn() == 0, "points at 1e30 draw nothing");
     /* transforms that overflow to infinity */
     blank();
     pushmatrix();
@@ -407,32 +407,32 @@ static void nan_inf_huge_vertices(void)
     popmatrix();
     /* Every vertex lands at 1e29 or more (or overflows to infinity):
      * both triangles lie wholly off the window. */
-    CHECK(pt_drawn() == 0, "overflowing transforms drew %ld pixels",
-          pt_drawn());
-    pt_warnings_stop();
+    CHECK(fx_drawn() == 0, "overflowing transforms drew %ld pixels",
+          fx_drawn());
+    fx_warn_end();
     winclose(gid);
 }
 
 static void w_zero_and_negative(void)
 {
-    long gid = pt_window(64, 48, 0);
-    pt_rng r;
-    pt_seed(&r, 41);
+    long gid = fx_window(64, 48, 0);
+    fx_rng r;
+    fx_seed(&r, 41);
     /* random mixtures of w > 0, w = 0, w < 0 (the clipper keeps only the
      * w > 0 side); nothing may be drawn outside the window */
     for (int k = 0; k < 300; k++) {
-        int n = 3 + (int)pt_below(&r, 6);
+        int n = 3 + (int)fx_below(&r, 6);
         blank();
         bgnpolygon();
         for (int i = 0; i < n; i++) {
-            double w = pt_below(&r, 3) == 0 ? 0 : pt_uniform(&r, -2, 2);
-            vtx4(pt_uniform(&r, -100, 200) * w, pt_uniform(&r, -100, 200) * w,
-                 pt_uniform(&r, -2, 2), w);
+            double w = fx_below(&r, 3) == 0 ? 0 : fx_uniform(&r, -2, 2);
+            vtx4(fx_uniform(&r, -100, 200) * w, fx_uniform(&r, -100, 200) * w,
+                 fx_uniform(&r, -2, 2), w);
         }
         endpolygon();
         bgnline();
-        vtx4(pt_uniform(&r, -100, 200), 3, 0, pt_uniform(&r, -1, 1));
-        vtx4(pt_uniform(&r, -100, 200), 9, 0, pt_uniform(&r, -1, 1));
+        vtx4(fx_uniform(&r, -100, 200), 3, 0, fx_uniform(&r, -1, 1));
+        vtx4(fx_uniform(&r, -100, 200), 9, 0, fx_uniform(&r, -1, 1));
         endline();
     }
     /* a triangle with one vertex at w = 0 under perspective */
@@ -443,14 +443,14 @@ static void w_zero_and_negative(void)
     vtx4(1, -1, -5, 1);
     vtx4(0, 1, -1, 0);
     endpolygon();
-    CHECK(pt_drawn() > 0 && pt_drawn() <= 64 * 48, "w = 0 vertex under "
-          "perspective: %ld pixels", pt_drawn());
+    CHECK(fx_drawn() > 0 && fx_drawn() <= 64 * 48, "w = 0 vertex under "
+          "perspective: %ld pixels", fx_drawn());
     winclose(gid);
 }
 
 static void huge_viewports(void)
 {
-    long gid = pt_window(64, 48, 0);
+    long gid = fx_window(64, 48, 0);
     const short vps[][4] = {
         { -32768, 32767, -32768, 32767 },
         { 32767, -32768, 32767, -32768 },       /* reflected */
@@ -475,17 +475,17 @@ static void huge_viewports(void)
         tri(-0.5, -0.5, 63.5, -0.5, 63.5, 47.5);
         tri(-0.5, -0.5, 63.5, 47.5, -0.5, 47.5);
         rectfi(0, 0, 63, 47);
-        CHECK(pt_drawn() == want_fill[k], "viewport %d: the quad covers %ld "
-              "pixels, want %ld", k, pt_drawn(), want_fill[k]);
+        CHECK(fx_drawn() == want_fill[k], "viewport %d: the quad covers %ld "
+              "pixels, want %ld", k, fx_drawn(), want_fill[k]);
         linewidth(5);
-        pt_line2(-0.5, -0.5, 63.5, 47.5);
+        fx_line2(-0.5, -0.5, 63.5, 47.5);
         linewidth(1);
         pnt2(32, 24);
         /* The 5-wide line may stand out of the viewport by its half
          * width (2) and an end pixel, no more. */
         for (int y = 0; y < 48; y++)
             for (int x = 0; x < 64; x++)
-                outside += pt_pixels()[y * 64 + x] != 0 &&
+                outside += fx_draw_pixels()[y * 64 + x] != 0 &&
                            (x < lo_x - 3 || x > hi_x + 3 || y < lo_y - 3 ||
                             y > hi_y + 3);
         CHECK(outside == 0, "viewport %d: %ld pixels far outside it", k,
@@ -493,23 +493,23 @@ static void huge_viewports(void)
         if (k == 0) {
             /* the window is a small part of the viewport's middle: the
              * full-NDC quad covers it all */
-            CHECK(pt_drawn() == 64 * 48, "huge viewport: the window is "
-                  "covered (%ld)", pt_drawn());
+            CHECK(fx_drawn() == 64 * 48, "huge viewport: the window is "
+                  "covered (%ld)", fx_drawn());
         }
         if (k == 2 || k == 3)
-            CHECK(pt_drawn() == 0, "viewport %d off the window: nothing "
-                  "(%ld)", k, pt_drawn());
+            CHECK(fx_drawn() == 0, "viewport %d off the window: nothing "
+                  "(%ld)", k, fx_drawn());
     }
     /* the screen mask beyond the window */
     viewport(0, 63, 0, 47);
     scrmask(-32768, 32767, -32768, 32767);
     blank();
     rectfi(-100, -100, 200, 200);
-    CHECK(pt_drawn() == 64 * 48, "a huge screen mask is cut to the window");
+    CHECK(fx_drawn() == 64 * 48, "a huge screen mask is cut to the window");
     blank();
     scrmask(100, 200, 100, 200);
     rectfi(-100, -100, 200, 200);
-    CHECK(pt_drawn() == 0, "a screen mask off the window draws nothing");
+    CHECK(fx_drawn() == 0, "a screen mask off the window draws nothing");
     winclose(gid);
 }
 
@@ -517,86 +517,86 @@ static void huge_and_degenerate_polygons(void)
 {
     enum { N = 100000 };
     static float pts[N][2];
-    long gid = pt_window(64, 48, 0);
+    long gid = fx_window(64, 48, 0);
     long single;
-    pt_rng r;
-    pt_seed(&r, 42);
+    fx_rng r;
+    fx_seed(&r, 42);
     /* degenerate ones draw nothing and do not crash */
     blank();
     for (int k = 0; k < 200; k++) {
         /* integer points and quarter steps: exactly collinear */
-        int n = (int)pt_below(&r, 6);
-        double x = (double)pt_below(&r, 64), y = (double)pt_below(&r, 48);
-        double dx = (double)(pt_below(&r, 61) - 30);
-        double dy = (double)(pt_below(&r, 61) - 30);
+        int n = (int)fx_below(&r, 6);
+        double x = (double)fx_below(&r, 64), y = (double)fx_below(&r, 48);
+        double dx = (double)(fx_below(&r, 61) - 30);
+        double dy = (double)(fx_below(&r, 61) - 30);
         bgnpolygon();
         for (int i = 0; i < n; i++) {
-            double t = pt_below(&r, 5) / 4.0;
+            double t = fx_below(&r, 5) / 4.0;
             vtx2(k & 1 ? x : x + t * dx, k & 1 ? y : y + t * dy);
         }
         endpolygon();
     }
-    CHECK(pt_drawn() == 0, "collinear and coincident polygons: %ld pixels",
-          pt_drawn());
+    CHECK(fx_drawn() == 0, "collinear and coincident polygons: %ld pixels",
+          fx_drawn());
     /* a 10,000-vertex random polygon, clipped */
     blank();
     bgnpolygon();
     for (int i = 0; i < 10000; i++)
-        vtx2(pt_uniform(&r, -20, 84), pt_uniform(&r, -20, 68));
+        vtx2(fx_uniform(&r, -20, 84), fx_uniform(&r, -20, 68));
     endpolygon();
-    CHECK(pt_drawn() > 0, "10,000 random vertices draw something");
+    CHECK(fx_drawn() > 0, "10,000 random vertices draw something");
     /* A circle traced once, then 5 times over the same 20,000 vertices
      * (100,000 in all): even-odd, 5 coincident windings = 1.  Traced 4
      * times (80,000): nothing. */
     for (int i = 0; i < N; i++) {
         double a = 2 * PI * (i % 20000) / 20000;
-        pts[i][0] = (float)pt_grid(31.7 + 20 * cos(a));
-        pts[i][1] = (float)pt_grid(23.2 + 20 * sin(a));
+        pts[i][0] = (float)fx_grid(31.7 + 20 * cos(a));
+        pts[i][1] = (float)fx_grid(23.2 + 20 * sin(a));
     }
-    pt_count_begin();
+    fx_count_begin();
     bgnpolygon();
     for (int i = 0; i < 20000; i++)
         v2f(pts[i]);
     endpolygon();
-    single = pt_drawn();
+    single = fx_drawn();
     {
         unsigned *once = malloc(sizeof *once * 64 * 48);
         long diff = 0;
-        memcpy(once, pt_pixels(), sizeof *once * 64 * 48);
-        pt_count_begin();
+        memcpy(once, fx_draw_pixels(), sizeof *once * 64 * 48);
+        fx_count_begin();
         bgnpolygon();
         for (int i = 0; i < N; i++)
             v2f(pts[i]);
         endpolygon();
         for (int i = 0; i < 64 * 48; i++)
-            diff += pt_pixels()[i] != once[i];
+            diff += fx_draw_pixels()[i] != once[i];
         CHECK(single > 1000 && diff == 0, "100,000 vertices, 5 windings: "
               "the single circle (%ld pixels differ)", diff);
         free(once);
     }
-    pt_count_begin();
+    fx_count_begin();
     bgnpolygon();
     for (int i = 0; i < 80000; i++)
         v2f(pts[i]);
     endpolygon();
-    CHECK(pt_drawn() == 0, "80,000 vertices, 4 windings: even, nothing (%ld)",
-          pt_drawn());
-    pt_count_end();
+    CHECK(fx_drawn() == 0, "80,000 vertices, 4 windings: even, nothing (%ld)",
+          fx_drawn());
+    fx_count_end();
     /* a 100,000-vertex self-intersecting random walk */
     {
         double x = 32, y = 24;
         blank();
         bgnpolygon();
         for (int i = 0; i < N; i++) {
-            x += pt_uniform(&r, -3, 3);
-            y += pt_uniform(&r, -3, 3);
+            x += fx_uniform(&r, -3, 3);
+            y += fx_uniform(&r, -3, 3);
             x = x < -10 ? -10 : x > 74 ? 74 : x;
             y = y < -10 ? -10 : y > 58 ? 58 : y;
             vtx2(x, y);
         }
         endpolygon();
-        CHECK(pt_drawn() > 0 && pt_drawn() <= 64 * 48, "100,000-vertex random "
-              "walk: %ld pixels", pt_drawn());
+        CHECK(fx_drawn() > 0 && fx_drawn() <= 64 * 48, "100,000-vertex random "
+              "walk: %ld pixels", fx_drawn());
     }
     /* polf and old-style polygons of 10,000 vertices */
     {
@@ -609,17 +609,17 @@ static void huge_and_degenerate_polygons(void)
         }
         blank();
         polf(10000, fp);
-        CHECK(pt_drawn() > 600, "polf with 10,000 vertices (%ld)", pt_drawn());
+        CHECK(fx_drawn() > 600, "polf with 10,000 vertices (%ld)", fx_drawn());
         blank();
         poly(10000, fp);
-        CHECK(pt_drawn() > 60, "poly with 10,000 vertices (%ld)", pt_drawn());
+        CHECK(fx_drawn() > 60, "poly with 10,000 vertices (%ld)", fx_drawn());
     }
     winclose(gid);
 }
 
 static void far_off_screen(void)
 {
-    long gid = pt_window(64, 48, 0);
+    long gid = fx_window(64, 48, 0);
     const double off[4][2] = { { 1e9, 0 }, { -1e9, 0 }, { 0, 1e9 },
                                { 0, -1e9 } };
     for (int k = 0; k < 4; k++) {
@@ -627,26 +627,26 @@ static void far_off_screen(void)
         blank();
         tri(ox + 10, oy + 10, ox + 50, oy + 10, ox + 30, oy + 40);
         tri(ox - 1e6, oy - 1e6, ox + 1e6, oy - 1e6, ox, oy + 1e6);
-        pt_line2(ox, oy, ox + 60, oy + 40);
+        fx_line2(ox, oy, ox + 60, oy + 40);
         pnt2((float)ox, (float)oy);
         rectf((float)(ox - 5), (float)(oy - 5), (float)(ox + 5),
               (float)(oy + 5));
-        CHECK(pt_drawn() == 0, "1e9 off-screen (%g, %g): %ld pixels", ox, oy,
-              pt_drawn());
+        CHECK(fx_drawn() == 0, "1e9 off-screen (%g, %g): %ld pixels", ox, oy,
+              fx_drawn());
         /* the same through a translation */
         pushmatrix();
         translate((float)ox, (float)oy, 0);
         tri(10, 10, 50, 10, 30, 40);
         popmatrix();
-        CHECK(pt_drawn() == 0, "translated 1e9 off-screen: %ld pixels",
-              pt_drawn());
+        CHECK(fx_drawn() == 0, "translated 1e9 off-screen: %ld pixels",
+              fx_drawn());
     }
     winclose(gid);
 }
 
 static void lines_and_points_extreme(void)
 {
-    long gid = pt_window(64, 48, 0);
+    long gid = fx_window(64, 48, 0);
     const double vals[] = { 0, 10, -10, 63, 1e30, -1e30, 1e9, NAN, INFINITY,
                             -INFINITY, 1e-30, 47.5 };
     enum { NV = sizeof vals / sizeof vals[0] };
@@ -663,7 +663,7 @@ static void lines_and_points_extreme(void)
                     double c = vals[(a + b) % NV], d = vals[(a + 3) % NV];
                     int ab = isfinite(vals[a]) && isfinite(vals[b]);
                     if (!pass || (ab && isfinite(c)))
-                        pt_line2(vals[a], vals[b], vals[b], c);
+                        fx_line2(vals[a], vals[b], vals[b], c);
                     if (!pass || (ab && isfinite(d))) {
                         move2((float)vals[a], (float)vals[b]);
                         draw2((float)d, (float)vals[b]);
@@ -672,15 +672,15 @@ static void lines_and_points_extreme(void)
                         pnt2((float)vals[a], (float)vals[b]);
                 }
             if (pass)
-                finite = pt_copy_pixels();
+                finite = fx_copy_pixels();
             else
-                all = pt_copy_pixels();
+                all = fx_copy_pixels();
         }
         for (int i = 0; all && finite && i < 64 * 48; i++)
             differ += all[i] != finite[i];
         CHECK(differ == 0, "linewidth %d: the non-finite primitives changed "
               "%ld pixels", w, differ);
-        CHECK(pt_drawn() > 0, "linewidth %d: the finite ones drew nothing", w);
+        CHECK(fx_drawn() > 0, "linewidth %d: the finite ones drew nothing", w);
         free(all);
         free(finite);
     }
@@ -688,11 +688,11 @@ static void lines_and_points_extreme(void)
     /* a wide line along the border stays inside */
     linewidth(9);
     blank();
-    pt_line2(0, 0, 63, 0);
+    fx_line2(0, 0, 63, 0);
     {
         long rows = 0;
         for (int y = 0; y < 48; y++)
-            rows += pt_pixels()[y * 64 + 30] != 0;
+            rows += fx_draw_pixels()[y * 64 + 30] != 0;
         CHECK(rows == 5, "a 9-wide line on row 0 keeps rows 0..4 (%ld)",
               rows);
     }
@@ -711,7 +711,7 @@ static void line_to_w0_returns(void)
                   { 0, 0, 0, 1 } };
     const float a[4] = { 0, 0, 0, 1e17f }, b[4] = { 0, 0, 0, 0 };
     const float c[4] = { 0, 0, 0, -1 };
-    pt_window(16, 16, 0);
+    fx_window(16, 16, 0);
     loadmatrix(id);
     bgnline();
     v4f(a);
@@ -723,20 +723,20 @@ static void line_to_w0_returns(void)
     endline();
     /* Every point of both lines is the origin in normalized coordinates
      * (x = y = 0, whatever w): at most the window's centre pixel. */
-    CHECK(pt_drawn() == 0 || (pt_drawn() == 1 && pt_pixels()[8 * 16 + 8]),
-          "the lines drew %ld pixels, not just the centre", pt_drawn());
+    CHECK(fx_drawn() == 0 || (fx_drawn() == 1 && fx_draw_pixels()[8 * 16 + 8]),
+          "the lines drew %ld pixels, not just the centre", fx_drawn());
 }
 
 /* NaN window coordinates straight into the line rasterizer. */
 static void raster_nan_line_returns(void)
 {
-    pt_target pt;
+    fx_target pt;
     struct igl_raster_mode m;
     const float p0[2] = { 5.5f, 5.5f }, p1[2] = { NAN, NAN };
     const float p2[2] = { INFINITY, 3.5f };
     const float c[4] = { 1, 1, 1, 1 };
     long n = 0;
-    pt_target_init(&pt, 16, 16);
+    fx_target_init(&pt, 16, 16);
     memset(&m, 0, sizeof m);
     m.blend_src = BF_ONE;
     m.blend_dst = BF_ZERO;
@@ -748,33 +748,33 @@ static void raster_nan_line_returns(void)
         n += pt.color[i] != 0;
     CHECK(n <= 16 + 16 * 3, "NaN lines draw at most their finite part (%ld)",
           n);
-    pt_target_free(&pt);
+    fx_target_free(&pt);
 }
 
 /* ---- fuzz ---------------------------------------------------------------------------- */
 
-static double fuzz_coord(pt_rng *r)
+static double fuzz_coord(fx_rng *r)
 {
-    switch (pt_below(r, 16)) {
+    switch (fx_below(r, 16)) {
     case 0: return NAN;
     case 1: return INFINITY;
     case 2: return -INFINITY;
-    case 3: return pt_below(r, 2) ? 1e30 : -1e30;
-    case 4: return pt_below(r, 2) ? 1e9 : -1e9;
-    case 5: return pt_uniform(r, -1e6, 1e6);
+    case 3: return fx_below(r, 2) ? 1e30 : -1e30;
+    case 4: return fx_below(r, 2) ? 1e9 : -1e9;
+    case 5: return fx_uniform(r, -1e6, 1e6);
     case 6: return 0;
-    case 7: return pt_below(r, 64) + 0.5;
-    default: return pt_uniform(r, -40, 110);
+    case 7: return fx_below(r, 64) + 0.5;
+    default: return fx_uniform(r, -40, 110);
     }
 }
 
-static double fuzz_w(pt_rng *r)
+static double fuzz_w(fx_rng *r)
 {
-    switch (pt_below(r, 10)) {
+    switch (fx_below(r, 10)) {
     case 0: return 0;
-    case 1: return -pt_uniform(r, 0, 3);
+    case 1: return -fx_uniform(r, 0, 3);
     case 2: return 1e-30;
-    case 3: return pt_uniform(r, 0, 1e-3);
+    case 3: return fx_uniform(r, 0, 1e-3);
     case 4: return fuzz_coord(r);
     default: return 1;
     }
@@ -786,87 +786,87 @@ static double fuzz_w(pt_rng *r)
  * test_clip.c), so the fuzz keeps them out of line primitives. */
 static int lines_safe;
 
-static double fuzz_line_coord(pt_rng *r)
+static double fuzz_line_coord(fx_rng *r)
 {
     double v = fuzz_coord(r);
-    return isfinite(v) && fabs(v) > 1e6 ? pt_uniform(r, -1e6, 1e6) : v;
+    return isfinite(v) && fabs(v) > 1e6 ? fx_uniform(r, -1e6, 1e6) : v;
 }
 
-static double fuzz_any(pt_rng *r)
+static double fuzz_any(fx_rng *r)
 {
     return lines_safe ? fuzz_line_coord(r) : fuzz_coord(r);
 }
 
-static double fuzz_line_w(pt_rng *r)
+static double fuzz_line_w(fx_rng *r)
 {
     double w = fuzz_w(r);
     return isfinite(w) && fabs(w) > 1e6 ? 1.0 : w;
 }
 
-static void fuzz_vertex(pt_rng *r)
+static void fuzz_vertex(fx_rng *r)
 {
     float v[4] = { (float)fuzz_any(r), (float)fuzz_any(r),
-                   (float)(pt_below(r, 4) ? pt_uniform(r, -1, 1)
+                   (float)(fx_below(r, 4) ? fx_uniform(r, -1, 1)
                                           : fuzz_any(r)),
                    (float)(lines_safe ? fuzz_line_w(r) : fuzz_w(r)) };
-    if (pt_below(r, 8) == 0) {
-        float n[3] = { (float)pt_uniform(r, -1, 1), (float)fuzz_coord(r),
-                       (float)pt_uniform(r, -1, 1) };
+    if (fx_below(r, 8) == 0) {
+        float n[3] = { (float)fx_uniform(r, -1, 1), (float)fuzz_coord(r),
+                       (float)fx_uniform(r, -1, 1) };
         n3f(n);
     }
-    if (pt_below(r, 4) == 0)
-        cpack((unsigned long)pt_next(r) & 0xffffffffUL);
-    if (pt_below(r, 3) == 0)
+    if (fx_below(r, 4) == 0)
+        cpack((unsigned long)fx_next(r) & 0xffffffffUL);
+    if (fx_below(r, 3) == 0)
         v4f(v);
     else
         v3f(v);
 }
 
-static void fuzz_state(pt_rng *r, long *objects)
+static void fuzz_state(fx_rng *r, long *objects)
 {
     Matrix m;
-    switch (pt_below(r, 34)) {
-    case 0: shademodel(pt_below(r, 3)); break;
-    case 1: zbuffer(pt_below(r, 2)); break;
-    case 2: zfunction(pt_below(r, 10)); break;
-    case 3: zwritemask(pt_below(r, 2) ? 0 : 0xffffff); break;
+    switch (fx_below(r, 34)) {
+    case 0: shademodel(fx_below(r, 3)); break;
+    case 1: zbuffer(fx_below(r, 2)); break;
+    case 2: zfunction(fx_below(r, 10)); break;
+    case 3: zwritemask(fx_below(r, 2) ? 0 : 0xffffff); break;
     case 4:
-        lsetdepth((long)pt_uniform(r, -1e7, 1e7), (long)pt_uniform(r, -1e7, 1e7));
+        lsetdepth((long)fx_uniform(r, -1e7, 1e7), (long)fx_uniform(r, -1e7, 1e7));
         break;
-    case 5: backface(pt_below(r, 2)); break;
-    case 6: frontface(pt_below(r, 4) == 0); break;
-    case 7: blendfunction(pt_below(r, 9), pt_below(r, 9)); break;
+    case 5: backface(fx_below(r, 2)); break;
+    case 6: frontface(fx_below(r, 4) == 0); break;
+    case 7: blendfunction(fx_below(r, 9), fx_below(r, 9)); break;
     case 8: {
         /* mostly near the window, sometimes huge or reflected */
-        int huge = pt_below(r, 8) == 0;
+        int huge = fx_below(r, 8) == 0;
         long span = huge ? 65535 : 200;
         long lo = huge ? -32768 : -70;
-        viewport((Screencoord)(lo + pt_below(r, span)),
-                 (Screencoord)(lo + pt_below(r, span)),
-                 (Screencoord)(lo + pt_below(r, span)),
-                 (Screencoord)(lo + pt_below(r, span)));
+        viewport((Screencoord)(lo + fx_below(r, span)),
+                 (Screencoord)(lo + fx_below(r, span)),
+                 (Screencoord)(lo + fx_below(r, span)),
+                 (Screencoord)(lo + fx_below(r, span)));
         break;
     }
     case 9:
-        scrmask((Screencoord)(pt_below(r, 140) - 40),
-                (Screencoord)(pt_below(r, 140) - 40),
-                (Screencoord)(pt_below(r, 140) - 40),
-                (Screencoord)(pt_below(r, 140) - 40));
+        scrmask((Screencoord)(fx_below(r, 140) - 40),
+                (Screencoord)(fx_below(r, 140) - 40),
+                (Screencoord)(fx_below(r, 140) - 40),
+                (Screencoord)(fx_below(r, 140) - 40));
         break;
     case 10: pushmatrix(); break;
     case 11: popmatrix(); break;
     case 12:
         for (int i = 0; i < 4; i++)
             for (int j = 0; j < 4; j++)
-                m[i][j] = (float)(pt_below(r, 3) ? pt_uniform(r, -2, 2)
+                m[i][j] = (float)(fx_below(r, 3) ? fx_uniform(r, -2, 2)
                                                  : fuzz_coord(r));
-        if (pt_below(r, 2))
+        if (fx_below(r, 2))
             loadmatrix(m);
         else
             multmatrix(m);
         break;
     case 13:
-        perspective((Angle)(pt_below(r, 1900) - 50), (float)pt_uniform(r, -1, 3),
+        perspective((Angle)(fx_below(r, 1900) - 50), (float)fx_uniform(r, -1, 3),
                     (float)fuzz_coord(r), (float)fuzz_coord(r));
         break;
     case 14:
@@ -877,58 +877,58 @@ static void fuzz_state(pt_rng *r, long *objects)
     case 16:
         lookat((float)fuzz_coord(r), (float)fuzz_coord(r), (float)fuzz_coord(r),
                (float)fuzz_coord(r), (float)fuzz_coord(r), (float)fuzz_coord(r),
-               (Angle)pt_below(r, 7200));
+               (Angle)fx_below(r, 7200));
         break;
     case 17:
-        polarview((float)fuzz_coord(r), (Angle)pt_below(r, 3600),
-                  (Angle)pt_below(r, 3600), (Angle)pt_below(r, 3600));
+        polarview((float)fuzz_coord(r), (Angle)fx_below(r, 3600),
+                  (Angle)fx_below(r, 3600), (Angle)fx_below(r, 3600));
         break;
-    case 18: rotate((Angle)(pt_below(r, 7200) - 3600), "xyzq"[pt_below(r, 4)]); break;
+    case 18: rotate((Angle)(fx_below(r, 7200) - 3600), "xyzq"[fx_below(r, 4)]); break;
     case 19:
         translate((float)fuzz_coord(r), (float)fuzz_coord(r), (float)fuzz_coord(r));
         break;
     case 20:
-        scale(pt_below(r, 4) ? (float)pt_uniform(r, -3, 3) : (float)fuzz_coord(r),
-              (float)pt_uniform(r, -3, 3), pt_below(r, 5) ? 1.0f : 0.0f);
+        scale(fx_below(r, 4) ? (float)fx_uniform(r, -3, 3) : (float)fuzz_coord(r),
+              (float)fx_uniform(r, -3, 3), fx_below(r, 5) ? 1.0f : 0.0f);
         break;
-    case 21: mmode((short)"\0\1\2\7"[pt_below(r, 4)]); break;
+    case 21: mmode((short)"\0\1\2\7"[fx_below(r, 4)]); break;
     case 22: {
-        float mat[] = { DIFFUSE, (float)pt_uniform(r, 0, 1), 0.5f, 0.2f,
+        float mat[] = { DIFFUSE, (float)fx_uniform(r, 0, 1), 0.5f, 0.2f,
                         SPECULAR, 1, 1, 1, SHININESS,
-                        (float)pt_uniform(r, -10, 200), LMNULL };
+                        (float)fx_uniform(r, -10, 200), LMNULL };
         float light[] = { POSITION, (float)fuzz_coord(r), (float)fuzz_coord(r),
                           (float)fuzz_coord(r), (float)fuzz_w(r), LMNULL };
-        float model[] = { LOCALVIEWER, (float)pt_below(r, 2), ATTENUATION,
-                          (float)pt_uniform(r, -1, 2), (float)fuzz_coord(r),
-                          TWOSIDE, (float)pt_below(r, 2), LMNULL };
-        lmdef(DEFMATERIAL, (short)(1 + pt_below(r, 3)), 11, mat);
-        lmdef(DEFLIGHT, (short)(1 + pt_below(r, 3)), 6, light);
-        lmdef(DEFLMODEL, (short)(1 + pt_below(r, 3)), 8, model);
+        float model[] = { LOCALVIEWER, (float)fx_below(r, 2), ATTENUATION,
+                          (float)fx_uniform(r, -1, 2), (float)fuzz_coord(r),
+                          TWOSIDE, (float)fx_below(r, 2), LMNULL };
+        lmdef(DEFMATERIAL, (short)(1 + fx_below(r, 3)), 11, mat);
+        lmdef(DEFLIGHT, (short)(1 + fx_below(r, 3)), 6, light);
+        lmdef(DEFLMODEL, (short)(1 + fx_below(r, 3)), 8, model);
         break;
     }
-    case 23: lmbind((short)(1000 + pt_below(r, 3)), (short)pt_below(r, 5)); break;
-    case 24: lmbind((short)(LIGHT0 + pt_below(r, 9)), (short)pt_below(r, 5)); break;
-    case 25: lmbind(LMODEL, (short)pt_below(r, 5)); break;
-    case 26: lmcolor(pt_below(r, 8)); break;
-    case 27: glcompat(GLC_OLDPOLYGON, pt_below(r, 2)); break;
-    case 28: linewidth((short)(pt_below(r, 6))); break;
-    case 29: frontbuffer(pt_below(r, 2)); backbuffer(pt_below(r, 2)); break;
+    case 23: lmbind((short)(1000 + fx_below(r, 3)), (short)fx_below(r, 5)); break;
+    case 24: lmbind((short)(LIGHT0 + fx_below(r, 9)), (short)fx_below(r, 5)); break;
+    case 25: lmbind(LMODEL, (short)fx_below(r, 5)); break;
+    case 26: lmcolor(fx_below(r, 8)); break;
+    case 27: glcompat(GLC_OLDPOLYGON, fx_below(r, 2)); break;
+    case 28: linewidth((short)(fx_below(r, 6))); break;
+    case 29: frontbuffer(fx_below(r, 2)); backbuffer(fx_below(r, 2)); break;
     case 30: swapbuffers(); break;
     case 31:
-        if (pt_below(r, 2))
-            czclear((unsigned long)pt_next(r) & 0xffffffffUL,
-                    (long)pt_uniform(r, -1e7, 1e7));
+        if (fx_below(r, 2))
+            czclear((unsigned long)fx_next(r) & 0xffffffffUL,
+                    (long)fx_uniform(r, -1e7, 1e7));
         else
             clear();
         break;
     case 32: {
         /* pixel reads and writes anywhere, with right-sized buffers */
-        int x1 = (int)pt_below(r, 120) - 40, y1 = (int)pt_below(r, 100) - 40;
-        int x2 = x1 + (int)pt_below(r, 30), y2 = y1 + (int)pt_below(r, 30);
+        int x1 = (int)fx_below(r, 120) - 40, y1 = (int)fx_below(r, 100) - 40;
+        int x2 = x1 + (int)fx_below(r, 30), y2 = y1 + (int)fx_below(r, 30);
         unsigned long *buf = calloc((size_t)(x2 - x1 + 1) * (y2 - y1 + 1),
                                     sizeof *buf);
-        readsource(pt_below(r, 5));
-        if (pt_below(r, 2))
+        readsource(fx_below(r, 5));
+        if (fx_below(r, 2))
             lrectread((Screencoord)x1, (Screencoord)y1, (Screencoord)x2,
                       (Screencoord)y2, buf);
         else
@@ -940,7 +940,7 @@ static void fuzz_state(pt_rng *r, long *objects)
     }
     default:
         /* display lists */
-        switch (pt_below(r, 5)) {
+        switch (fx_below(r, 5)) {
         case 0:
             if (getopenobj() == -1) {
                 objects[0] = genobj();
@@ -952,9 +952,9 @@ static void fuzz_state(pt_rng *r, long *objects)
             /* not while recording: an object calling itself twice would
              * replay 2^depth times */
             if (getopenobj() == -1)
-                callobj(objects[pt_below(r, 2)]);
+                callobj(objects[fx_below(r, 2)]);
             break;
-        case 3: delobj(objects[pt_below(r, 2)]); break;
+        case 3: delobj(objects[fx_below(r, 2)]); break;
         default: objects[1] = objects[0]; break;
         }
         break;
@@ -975,10 +975,10 @@ static int matrix_moderate(void)
     return 1;
 }
 
-static void fuzz_primitive(pt_rng *r)
+static void fuzz_primitive(fx_rng *r)
 {
-    int n = pt_below(r, 10) == 0 ? (int)pt_below(r, 400) : (int)pt_below(r, 12);
-    int kind = (int)pt_below(r, 14);
+    int n = fx_below(r, 10) == 0 ? (int)fx_below(r, 400) : (int)fx_below(r, 12);
+    int kind = (int)fx_below(r, 14);
     int is_line = kind == 3 || kind == 4 || kind == 7 || kind == 9 ||
                   kind == 10 || kind == 11 || kind == 13;
     if (is_line && !matrix_moderate())
@@ -990,7 +990,7 @@ static void fuzz_primitive(pt_rng *r)
         bgntmesh();
         for (int i = 0; i < n; i++) {
             fuzz_vertex(r);
-            if (pt_below(r, 4) == 0)
+            if (fx_below(r, 4) == 0)
                 swaptmesh();
         }
         endtmesh();
@@ -1003,7 +1003,7 @@ static void fuzz_primitive(pt_rng *r)
         pmv((float)fuzz_any(r), (float)fuzz_any(r), (float)fuzz_any(r));
         for (int i = 0; i < n; i++)
             pdr((float)fuzz_any(r), (float)fuzz_any(r), 0);
-        if (pt_below(r, 6))
+        if (fx_below(r, 6))
             pclos();
         break;
     case 7: {
@@ -1011,7 +1011,7 @@ static void fuzz_primitive(pt_rng *r)
         for (int i = 0; i <= n; i++)
             for (int k = 0; k < 3; k++)
                 p[i][k] = (float)fuzz_any(r);
-        if (pt_below(r, 2))
+        if (fx_below(r, 2))
             polf(n, (const float (*)[3])p);
         else
             poly(n, (const float (*)[3])p);
@@ -1027,8 +1027,8 @@ static void fuzz_primitive(pt_rng *r)
              (float)fuzz_any(r));
         break;
     case 10: {
-        float rad = pt_below(r, 3) ? (float)pt_uniform(r, 0, 80) : (float)fuzz_any(r);
-        if (pt_below(r, 2))
+        float rad = fx_below(r, 3) ? (float)fx_uniform(r, 0, 80) : (float)fuzz_any(r);
+        if (fx_below(r, 2))
             circf((float)fuzz_any(r), (float)fuzz_any(r), rad);
         else
             circ((float)fuzz_any(r), (float)fuzz_any(r), rad);
@@ -1042,7 +1042,7 @@ static void fuzz_primitive(pt_rng *r)
     case 12: pnt((float)fuzz_any(r), (float)fuzz_any(r), (float)fuzz_any(r)); break;
     default:
         /* misuse: stray vertices and ends, unbalanced begins */
-        switch (pt_below(r, 5)) {
+        switch (fx_below(r, 5)) {
         case 0: fuzz_vertex(r); break;
         case 1: pdr(1, 2, 3); break;
         case 2: endpolygon(); break;
@@ -1060,24 +1060,24 @@ static void fuzz_loop(void)
     long canary, gid, bad = 0, nonblank = 0;
     long objects[2] = { 0, 0 };
     irisgl_framebuffer fb;
-    pt_rng r;
+    fx_rng r;
     /* a canary window drawn with a pattern first */
-    canary = pt_window(CW, CH, 0);
+    canary = fx_window(CW, CH, 0);
     for (int i = 0; i < CW * CH; i++)
         canary_in[i] = 0xff000000UL | (unsigned long)(i * 2654435761u & 0xffffff);
     lrectwrite(0, 0, CW - 1, CH - 1, canary_in);
-    gid = pt_window(61, 47, 1);
-    pt_seed(&r, 43);
-    pt_warnings_start();
+    gid = fx_window(61, 47, 1);
+    fx_seed(&r, 43);
+    fx_warn_begin();
     for (int k = 0; k < 20000; k++) {
-        if (pt_below(&r, 3) == 0)
+        if (fx_below(&r, 3) == 0)
             fuzz_state(&r, objects);
         fuzz_primitive(&r);
         if (k % 500 == 499) {
             /* back to a sane state now and then */
             frontbuffer(FALSE);
             backbuffer(TRUE);
-            nonblank += pt_drawn() > 0;
+            nonblank += fx_drawn() > 0;
             if (getopenobj() != -1)
                 closeobj();
             greset();
@@ -1086,7 +1086,7 @@ static void fuzz_loop(void)
     }
     if (getopenobj() != -1)
         closeobj();
-    pt_warnings_stop();
+    fx_warn_end();
     CHECK(nonblank >= 20, "the fuzz draws: %ld of 40 stretches left "
           "pixels", nonblank);
     CHECK(winget() == gid, "the fuzzed window is still current");
@@ -1101,11 +1101,11 @@ static void fuzz_loop(void)
     winclose(canary);
     winclose(gid);
     /* and the library still draws correctly in a new window */
-    gid = pt_window(20, 20, 0);
+    gid = fx_window(20, 20, 0);
     blank();
     rectfi(0, 0, 9, 9);
-    CHECK(pt_drawn() == 100, "after the fuzz rectfi(0,0,9,9) draws 100 pixels "
-          "(%ld)", pt_drawn());
+    CHECK(fx_drawn() == 100, "after the fuzz rectfi(0,0,9,9) draws 100 pixels "
+          "(%ld)", fx_drawn());
     winclose(gid);
 }
 

@@ -18,7 +18,7 @@
 
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #define PI 3.14159265358979323846
 #define BUDGET_S 15.0
@@ -47,7 +47,7 @@ static void star_fill_has_no_cliff(void)
     double area = 0, t0, dt;
     long drawn;
 
-    pt_window(size, size, 0);
+    fx_window(size, size, 0);
     cpack(0);
     clear();
     cpack(0xffffffu);
@@ -62,7 +62,7 @@ static void star_fill_has_no_cliff(void)
     dt = seconds() - t0;
     /* n triangles centre - outer - inner, each of area R r sin(2 pi/n)/2 */
     area = n * 0.5 * R * r * sin(2 * PI / n);
-    drawn = pt_drawn();
+    drawn = fx_drawn();
     CHECK(dt < budget(), "a %d-vertex star took %.2f s", n, dt);
     CHECK(fabs(drawn - area) < 0.02 * area,
           "the star covers %ld pixels, its area is %.0f", drawn, area);

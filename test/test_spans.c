@@ -23,7 +23,7 @@
 
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #define W 16
 #define H 4
@@ -42,7 +42,7 @@ static irisgl_framebuffer fb(void)
 
 static void setup(void)
 {
-    pt_window(W, H, 0);
+    fx_window(W, H, 0);
     ortho(-0.5f, W - 0.5f, -0.5f, H - 0.5f, -1.0f, 1.0f);
 }
 

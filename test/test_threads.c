@@ -10,7 +10,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,7 +77,7 @@ static long box_errors(int w, int h, int x0, int y0, int x1, int y1,
 
 static void readback_sees_drawing(void)
 {
-    long gid = pt_window(300, 200, 0);
+    long gid = fx_window(300, 200, 0);
     cpack(0xff102030);
     clear();
     box(10, 20, 109, 179, 0xff00ff00);
@@ -88,7 +88,7 @@ static void readback_sees_drawing(void)
     clear();
     CHECK(read_one(50, 50) == 0xff000080, "lrectread missed a clear");
     box(0, 0, 299, 199, 0xffffffff);
-    CHECK(pt_pixels()[199 * 300 + 299] == 0xffffffff,
+    CHECK(fx_draw_pixels()[199 * 300 + 299] == 0xffffffff,
           "irisgl_get_framebuffer missed drawing");
     winclose(gid);
 }
@@ -97,7 +97,7 @@ static void readback_sees_drawing(void)
 static void order_across_kinds(void)
 {
     unsigned long patch[20 * 10];
-    long gid = pt_window(200, 150, 0);
+    long gid = fx_window(200, 150, 0);
     for (int i = 0; i < 20 * 10; i++)
         patch[i] = 0xff0000ff;
     cpack(0xff000000);
@@ -144,7 +144,7 @@ static void order_across_kinds(void)
 static void long_run_loses_nothing(void)
 {
     enum { W = 400, H = 300, N = 300000 };
-    long gid = pt_window(W, H, 0);
+    long gid = fx_window(W, H, 0);
     unsigned *want = calloc((size_t)W * H, sizeof *want);
     unsigned *got;
     long bad = 0;
@@ -162,7 +162,7 @@ static void long_run_loses_nothing(void)
         want[p] = c;
     }
     endpoint();
-    got = pt_pixels();
+    got = fx_draw_pixels();
     for (long i = 0; i < (long)W * H; i++)
         bad += got[i] != want[i];
     CHECK(bad == 0, "%ld of %d pixels wrong after %d points", bad, W * H, N);
@@ -173,7 +173,7 @@ static void long_run_loses_nothing(void)
 /* A child forked while threads draw draws and reads on its own. */
 static void fork_child_draws(void)
 {
-    long gid = pt_window(120, 90, 0);
+    long gid = fx_window(120, 90, 0);
     pid_t pid;
     int status = 0;
     cpack(0xff000000);
@@ -200,12 +200,12 @@ static void fork_child_draws(void)
 
 /* ---- random scenes at 1, 2 and 3 threads ------------------------------ */
 
-static float rnd(pt_rng *r, double lo, double hi)
+static float rnd(fx_rng *r, double lo, double hi)
 {
-    return (float)pt_uniform(r, lo, hi);
+    return (float)fx_uniform(r, lo, hi);
 }
 
-static void random_colour(pt_rng *r)
+static void random_colour(fx_rng *r)
 {
     float c[3] = { rnd(r, 0, 1), rnd(r, 0, 1), rnd(r, 0, 1) };
     c3f(c);
@@ -215,11 +215,11 @@ static void random_colour(pt_rng *r)
  * window; the same sequence for a seed. */
 static void random_scene(uint64_t seed, int w, int h)
 {
-    pt_rng r;
+    fx_rng r;
     unsigned short pat[16];
-    pt_seed(&r, seed);
+    fx_seed(&r, seed);
     for (int i = 0; i < 16; i++)
-        pat[i] = (unsigned short)pt_next(&r);
+        pat[i] = (unsigned short)fx_next(&r);
     defpattern(1, 16, pat);
     deflinestyle(1, 0xf0f3);
     cpack(0xff203040);
@@ -228,13 +228,13 @@ static void random_scene(uint64_t seed, int w, int h)
     zclear();
     ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
     for (int k = 0; k < 400; k++) {
-        long what = pt_below(&r, 16);
-        double s = pt_below(&r, 4) == 0 ? w * 1.5 : 30;
-        double cx = pt_uniform(&r, -20, w + 20), cy = pt_uniform(&r, -20, h + 20);
-        shademodel(pt_below(&r, 2) ? GOURAUD : FLAT);
+        long what = fx_below(&r, 16);
+        double s = fx_below(&r, 4) == 0 ? w * 1.5 : 30;
+        double cx = fx_uniform(&r, -20, w + 20), cy = fx_uniform(&r, -20, h + 20);
+        shademodel(fx_below(&r, 2) ? GOURAUD : FLAT);
         if (what < 8) {
-            int n = 3 + (int)pt_below(&r, 4);
-            setpattern(pt_below(&r, 6) == 0 ? 1 : 0);
+            int n = 3 + (int)fx_below(&r, 4);
+            setpattern(fx_below(&r, 6) == 0 ? 1 : 0);
             bgnpolygon();
             for (int i = 0; i < n; i++) {
                 float v[3] = { rnd(&r, cx - s, cx + s), rnd(&r, cy - s, cy + s),
@@ -245,8 +245,8 @@ static void random_scene(uint64_t seed, int w, int h)
             endpolygon();
             setpattern(0);
         } else if (what < 12) {
-            linewidth((short)(1 + pt_below(&r, 3)));
-            setlinestyle(pt_below(&r, 3) == 0 ? 1 : 0);
+            linewidth((short)(1 + fx_below(&r, 3)));
+            setlinestyle(fx_below(&r, 3) == 0 ? 1 : 0);
             bgnline();
             for (int i = 0; i < 3; i++) {
                 float v[3] = { rnd(&r, cx - s, cx + s), rnd(&r, cy - s, cy + s),
@@ -258,7 +258,7 @@ static void random_scene(uint64_t seed, int w, int h)
             setlinestyle(0);
             linewidth(1);
         } else if (what < 14) {
-            pntsize((short)(1 + pt_below(&r, 3)));
+            pntsize((short)(1 + fx_below(&r, 3)));
             bgnpoint();
             for (int i = 0; i < 20; i++) {
                 float v[3] = { rnd(&r, cx - 20, cx + 20),
@@ -269,15 +269,15 @@ static void random_scene(uint64_t seed, int w, int h)
             endpoint();
             pntsize(1);
         } else if (what == 14) {
-            wmpack(pt_below(&r, 2) ? 0xffffffff : 0xff00ff00);
-            setpattern(pt_below(&r, 2));
+            wmpack(fx_below(&r, 2) ? 0xffffffff : 0xff00ff00);
+            setpattern(fx_below(&r, 2));
             random_colour(&r);
             clear();
             setpattern(0);
             wmpack(0xffffffff);
         } else {
-            zfunction(pt_below(&r, 2) ? ZF_LEQUAL : ZF_GREATER);
-            if (pt_below(&r, 4) == 0)
+            zfunction(fx_below(&r, 2) ? ZF_LEQUAL : ZF_GREATER);
+            if (fx_below(&r, 4) == 0)
                 zclear();
         }
     }
@@ -295,21 +295,21 @@ static void random_scenes_same_at_1_2_3_threads(void)
         for (int n = 1; n <= 3; n++) {
             long gid;
             irisgl_set_threads(n);
-            gid = pt_window(w, h, 0);
+            gid = fx_window(w, h, 0);
             random_scene(0x5eed + (uint64_t)s, w, h);
             if (n == 1) {
                 long drawn = 0;
-                px1 = pt_copy_pixels();
-                z1 = pt_copy_z();
+                px1 = fx_copy_pixels();
+                z1 = fx_copy_z();
                 for (long i = 0; px1 && i < (long)w * h; i++)
                     drawn += px1[i] != 0xff203040u;
                 CHECK(drawn > (long)w * h / 2, "%dx%d: only %ld pixels drawn",
                       w, h, drawn);
             } else if (px1 && z1) {
                 size_t np = (size_t)w * (size_t)h;
-                CHECK(memcmp(px1, pt_pixels(), np * sizeof *px1) == 0,
+                CHECK(memcmp(px1, fx_draw_pixels(), np * sizeof *px1) == 0,
                       "%dx%d: colour at %d threads differs from 1", w, h, n);
-                CHECK(memcmp(z1, pt_zbuf(), np * sizeof *z1) == 0,
+                CHECK(memcmp(z1, fx_zbuf(), np * sizeof *z1) == 0,
                       "%dx%d: z at %d threads differs from 1", w, h, n);
             }
             winclose(gid);

@@ -12,7 +12,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -85,16 +85,16 @@ static void zbuffer_order_independence(void)
     static unsigned cover[NTRI][ZW * ZW];
     static unsigned expect[ZW * ZW], first[ZW * ZW];
     struct tri t[NTRI];
-    pt_rng r;
-    long gid = pt_window(ZW, ZW, 0);
+    fx_rng r;
+    long gid = fx_window(ZW, ZW, 0);
     long ties = 0, covered = 0;
-    pt_seed(&r, 31);
+    fx_seed(&r, 31);
     for (int k = 0; k < NTRI; k++) {
-        double cx = pt_uniform(&r, 10, ZW - 10), cy = pt_uniform(&r, 10, ZW - 10);
+        double cx = fx_uniform(&r, 10, ZW - 10), cy = fx_uniform(&r, 10, ZW - 10);
         for (int v = 0; v < 3; v++) {
-            t[k].x[v] = cx + pt_uniform(&r, -40, 40);
-            t[k].y[v] = cy + pt_uniform(&r, -40, 40);
-            t[k].z[v] = pt_uniform(&r, -0.95, 0.95);
+            t[k].x[v] = cx + fx_uniform(&r, -40, 40);
+            t[k].y[v] = cy + fx_uniform(&r, -40, 40);
+            t[k].z[v] = fx_uniform(&r, -0.95, 0.95);
         }
         t[k].color = 0xff000000u | (unsigned)(k + 1) * 0x0a1b2c;
     }
@@ -103,8 +103,8 @@ static void zbuffer_order_independence(void)
     for (int k = 0; k < NTRI; k++) {
         clear_all(0);
         draw_tri(&t[k]);
-        memcpy(zs[k], pt_zbuf(), sizeof zs[k]);
-        memcpy(cover[k], pt_pixels(), sizeof cover[k]);
+        memcpy(zs[k], fx_zbuf(), sizeof zs[k]);
+        memcpy(cover[k], fx_draw_pixels(), sizeof cover[k]);
     }
     /* The picture the z-buffer must make: the nearest (smallest z) one,
      * where it is unique. */
@@ -136,7 +136,7 @@ static void zbuffer_order_independence(void)
                 perm[k] = NTRI - 1 - k;
         else if (order > 1)
             for (int k = NTRI - 1; k > 0; k--) {
-                int j = (int)pt_below(&r, k + 1), tmp = perm[k];
+                int j = (int)fx_below(&r, k + 1), tmp = perm[k];
                 perm[k] = perm[j];
                 perm[j] = tmp;
             }
@@ -144,7 +144,7 @@ static void zbuffer_order_independence(void)
         for (int k = 0; k < NTRI; k++)
             draw_tri(&t[perm[k]]);
         for (int i = 0; i < ZW * ZW; i++) {
-            unsigned got = pt_pixels()[i];
+            unsigned got = fx_draw_pixels()[i];
             if (expect[i] == 1u)
                 continue;
             if (got != expect[i]) {
@@ -168,14 +168,14 @@ static void zbuffer_order_independence(void)
     clear_all(0);
     for (int k = 0; k < NTRI; k++)
         draw_tri(&t[k]);
-    memcpy(first, pt_pixels(), sizeof first);
+    memcpy(first, fx_draw_pixels(), sizeof first);
     clear_all(0);
     for (int k = NTRI - 1; k >= 0; k--)
         draw_tri(&t[k]);
     {
         long diff = 0;
         for (int i = 0; i < ZW * ZW; i++)
-            diff += pt_pixels()[i] != first[i];
+            diff += fx_draw_pixels()[i] != first[i];
         CHECK(diff > 100, "control: without the z-buffer the order must "
               "matter (%ld pixels)", diff);
     }
@@ -211,7 +211,7 @@ static void zfunction_case(int both)
     const char *rel[] = { "nearer", "level", "farther" };
     const double zb[3] = { 0.5, 0.0, -0.5 };
     const unsigned ca = 0xff0000ff, cb = 0xff00ff00;
-    long gid = pt_window(48, 48, both);
+    long gid = fx_window(48, 48, both);
     long za, zbv[3], zmax = getgdesc(GD_ZMAX);
     if (both)
         frontbuffer(TRUE);
@@ -269,7 +269,7 @@ static void zfunction_modes(void)
 
 static void zwritemask_tests_only(void)
 {
-    long gid = pt_window(48, 48, 0);
+    long gid = fx_window(48, 48, 0);
     long za, zb;
     zbuffer(TRUE);
     clear_all(0);
@@ -312,7 +312,7 @@ static double stored(double ndc, double znear, double zfar)
 
 static void lsetdepth_mapping(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     const double zn = -1.0001, zf = -9.9999, zm = -5.5;
     ortho(-0.5f, 31.5f, -0.5f, 31.5f, 1.0f, 10.0f);
     zbuffer(TRUE);
@@ -361,7 +361,7 @@ static void lsetdepth_mapping(void)
 
 static void zclear_czclear_values(void)
 {
-    long gid = pt_window(16, 8, 0);
+    long gid = fx_window(16, 8, 0);
     unsigned long buf[16 * 8];
     long n, bad = 0;
     CHECK(getgdesc(GD_ZMIN) == -0x800000L, "GD_ZMIN %ld", getgdesc(GD_ZMIN));
@@ -422,13 +422,13 @@ static void cw(void) { tri2(10, 10, 30, 50, 50, 10); }
 
 static void backface_frontface(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     long all;
     cpack(0);
     clear();
     cpack(0xffffffff);
     ccw();
-    all = pt_drawn();
+    all = fx_drawn();
     CHECK(all > 500, "control: %ld pixels", all);
     for (int mode = 0; mode < 4; mode++) {
         int bf = mode & 1, ff = (mode >> 1) & 1;
@@ -438,14 +438,14 @@ static void backface_frontface(void)
         clear();
         cpack(0xffffffff);
         ccw();
-        CHECK(pt_drawn() == (ff ? 0 : all), "backface %d frontface %d: "
-              "CCW drew %ld", bf, ff, pt_drawn());
+        CHECK(fx_drawn() == (ff ? 0 : all), "backface %d frontface %d: "
+              "CCW drew %ld", bf, ff, fx_drawn());
         cpack(0);
         clear();
         cpack(0xffffffff);
         cw();
-        CHECK(pt_drawn() == (bf ? 0 : all), "backface %d frontface %d: "
-              "CW drew %ld", bf, ff, pt_drawn());
+        CHECK(fx_drawn() == (bf ? 0 : all), "backface %d frontface %d: "
+              "CW drew %ld", bf, ff, fx_drawn());
         /* old-style polygons too */
         cpack(0);
         clear();
@@ -454,8 +454,8 @@ static void backface_frontface(void)
         pdr2i(30, 50);
         pdr2i(50, 10);
         pclos();
-        CHECK((pt_drawn() == 0) == (bf != 0), "backface %d frontface %d: "
-              "CW pmv polygon drew %ld", bf, ff, pt_drawn());
+        CHECK((fx_drawn() == 0) == (bf != 0), "backface %d frontface %d: "
+              "CW pmv polygon drew %ld", bf, ff, fx_drawn());
     }
     backface(FALSE);
     frontface(FALSE);
@@ -470,14 +470,14 @@ static void backface_frontface(void)
     clear();
     cpack(0xffffffff);
     cw();
-    CHECK(pt_drawn() == all, "mirrored: the object-space CW triangle is "
-          "CCW on screen and kept (%ld)", pt_drawn());
+    CHECK(fx_drawn() == all, "mirrored: the object-space CW triangle is "
+          "CCW on screen and kept (%ld)", fx_drawn());
     cpack(0);
     clear();
     cpack(0xffffffff);
     ccw();
-    CHECK(pt_drawn() == 0, "mirrored: the object-space CCW triangle is "
-          "removed (%ld)", pt_drawn());
+    CHECK(fx_drawn() == 0, "mirrored: the object-space CCW triangle is "
+          "removed (%ld)", fx_drawn());
     ortho2(-0.5f, 63.5f, -0.5f, 63.5f);
     /* Zero-area polygons are never culled, even with both on. */
     backface(TRUE);
@@ -489,23 +489,23 @@ static void backface_frontface(void)
     pdr2i(8, 5);
     pdr2i(5, 5);
     pclos();
-    CHECK(pt_drawn() == 7, "a collinear old-style polygon is not culled "
-          "(%ld pixels, want row 5 x 2..8)", pt_drawn());
+    CHECK(fx_drawn() == 7, "a collinear old-style polygon is not culled "
+          "(%ld pixels, want row 5 x 2..8)", fx_drawn());
     cpack(0);
     clear();
     cpack(0xffffffff);
     /* a bow tie: signed area 0, two triangles of coverage */
     bow_tie();
     {
-        long with = pt_drawn();
+        long with = fx_drawn();
         backface(FALSE);
         frontface(FALSE);
         cpack(0);
         clear();
         cpack(0xffffffff);
         bow_tie();
-        CHECK(with > 100 && with == pt_drawn(), "a zero-area bow tie is "
-              "not culled (%ld vs %ld)", with, pt_drawn());
+        CHECK(with > 100 && with == fx_drawn(), "a zero-area bow tie is "
+              "not culled (%ld vs %ld)", with, fx_drawn());
     }
     winclose(gid);
 }
@@ -566,13 +566,13 @@ static unsigned *scene(int zb, int box_first)
         ground();
         box();
     }
-    memcpy(img, pt_pixels(), sizeof *img * 64 * 64);
+    memcpy(img, fx_draw_pixels(), sizeof *img * 64 * 64);
     return img;
 }
 
 static void figure_3_3_drawing_order(void)
 {
-    long gid = pt_window(64, 64, 0);
+    long gid = fx_window(64, 64, 0);
     unsigned *good, *wrong, *fixed;
     long d_wrong = 0, d_fixed = 0;
     /* The window centre looks at (0,1.5,1), the middle of the front. */
@@ -583,13 +583,13 @@ static void figure_3_3_drawing_order(void)
     zbuffer(FALSE);
     clear_all(0);
     box();
-    CHECK(pt_pixels()[32 * 64 + 32] == BACK, "no backface: the back face "
-          "drawn last shows (%08x)", pt_pixels()[32 * 64 + 32]);
+    CHECK(fx_draw_pixels()[32 * 64 + 32] == BACK, "no backface: the back face "
+          "drawn last shows (%08x)", fx_draw_pixels()[32 * 64 + 32]);
     backface(TRUE);
     clear_all(0);
     box();
-    CHECK(pt_pixels()[32 * 64 + 32] == FRONT, "backface: the front shows "
-          "(%08x)", pt_pixels()[32 * 64 + 32]);
+    CHECK(fx_draw_pixels()[32 * 64 + 32] == FRONT, "backface: the front shows "
+          "(%08x)", fx_draw_pixels()[32 * 64 + 32]);
     good = scene(FALSE, 0);
     wrong = scene(FALSE, 1);
     fixed = scene(TRUE, 1);
@@ -625,7 +625,7 @@ static unsigned at(const unsigned *p, int x, int y)
 
 static void front_back_buffers(void)
 {
-    long gid = pt_window(32, 32, 1);
+    long gid = fx_window(32, 32, 1);
     irisgl_framebuffer fb;
     unsigned long v;
     CHECK(getgconfig(GC_DOUBLE) == 1, "double-buffered");
@@ -675,7 +675,7 @@ static void front_back_buffers(void)
     frontbuffer(FALSE);
     winclose(gid);
     /* single-buffered: swapbuffers does nothing */
-    gid = pt_window(32, 32, 0);
+    gid = fx_window(32, 32, 0);
     cpack(0);
     clear();
     cpack(0xff0000ff);
@@ -689,7 +689,7 @@ static void front_back_buffers(void)
 
 static void pixel_packing(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     unsigned long v = 0, rect[6];
     const unsigned long in[6] = { 0x11, 0x22, 0x33, 0x44, 0x55, 0x66 };
     irisgl_framebuffer fb;
@@ -744,8 +744,8 @@ static void colour_map_mode(void)
      * the colour shown goes through the map. */
     lrectread(3, 3, 3, 3, &v);
     CHECK(v == 100, "color(100) stores index 100: %lx", v);
-    CHECK((pt_rgba(3, 3) & 0xffffff) == (30u << 16 | 20u << 8 | 10u),
-          "index 100 is shown through the map: %06x", pt_rgba(3, 3) & 0xffffff);
+    CHECK((fx_rgba(3, 3) & 0xffffff) == (30u << 16 | 20u << 8 | 10u),
+          "index 100 is shown through the map: %06x", fx_rgba(3, 3) & 0xffffff);
     /* winopen loads the default map: entries 0..7 are BLACK, RED, GREEN,
      * YELLOW, BLUE, MAGENTA, CYAN, WHITE (irisgl.h; IRIS GL's map). */
     getmcolor(RED, &r, &g, &b);
@@ -758,20 +758,20 @@ static void colour_map_mode(void)
     rectfi(8, 8, 8, 8);
     lrectread(8, 8, 8, 8, &v);
     CHECK(v == RED, "color(RED) stores index 1: %lx", v);
-    CHECK((pt_rgba(8, 8) & 0xffffff) == 0xff, "RED is shown as 255,0,0: "
-          "%06x", pt_rgba(8, 8) & 0xffffff);
+    CHECK((fx_rgba(8, 8) & 0xffffff) == 0xff, "RED is shown as 255,0,0: "
+          "%06x", fx_rgba(8, 8) & 0xffffff);
     czclear(100, getgdesc(GD_ZMAX));
     lrectread(0, 0, 0, 0, &v);
     CHECK(v == 100, "czclear(100) in colour-map mode stores 100: %lx", v);
-    CHECK((pt_rgba(0, 0) & 0xffffff) == (30u << 16 | 20u << 8 | 10u),
+    CHECK((fx_rgba(0, 0) & 0xffffff) == (30u << 16 | 20u << 8 | 10u),
           "czclear(100) is shown through the map: %06x",
-          pt_rgba(0, 0) & 0xffffff);
+          fx_rgba(0, 0) & 0xffffff);
     winclose(gid);
 }
 
 static void clear_area(void)
 {
-    long gid = pt_window(32, 32, 0);
+    long gid = fx_window(32, 32, 0);
     long bad = 0;
     cpack(0xff0000ff);
     clear();
