@@ -1,0 +1,24 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * raster_help.h - helpers shared by the test_raster_* programs: polygons
+ * drawn in user coordinates, counts of drawn pixels, the mixed triangle
+ * grids of the watertightness cases.
+ */
+#ifndef TEST_RASTER_HELP_H
+#define TEST_RASTER_HELP_H
+
+#include <stdint.h>
+
+#include "glfix.h"
+
+/* ---- helpers ------------------------------------------------------------ */
+
+void raster_vtx(double x, double y);
+/* A bgnpolygon in user coordinates (xy pairs). */
+void raster_polygon_user(const double *xy, int n);
+void raster_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y);
+/* Is exactly the rectangle x0..x1, y0..y1 (inclusive) drawn once? */
+long raster_only_rect(int x0, int x1, int y0, int y1, const char *what);
+unsigned raster_pixel(int x, int y);
+
+#endif

@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * zbuffer_help.c - see zbuffer_help.h.
+ */
+#include "zbuffer_help.h"
+
+#include "harness.h"
+#include "irisgl.h"
+#include "glfix.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void zbuffer_vtx3(double x, double y, double z)
+{
+    float v[3] = { (float)x, (float)y, (float)z };
+    v3f(v);
+}
+
+long zbuffer_read_z(int x, int y)
+{
+    unsigned long v = 0;
+    long src = SRC_ZBUFFER;
+    readsource(src);
+    lrectread((Screencoord)x, (Screencoord)y, (Screencoord)x, (Screencoord)y,
+              &v);
+    readsource(SRC_AUTO);
+    return (long)(int32_t)(uint32_t)v;
+}
+
+unsigned zbuffer_read_rgba(int x, int y)
+{
+    unsigned long v = 0;
+    lrectread((Screencoord)x, (Screencoord)y, (Screencoord)x, (Screencoord)y,
+              &v);
+    return (unsigned)(v & 0xffffffffUL);
+}
+
+void zbuffer_clear_all(unsigned rgba)
+{
+    cpack(rgba);
+    clear();
+    zclear();
+}

@@ -1,0 +1,15 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * zbuffer_help.h - helpers shared by the test_zbuffer_* programs.
+ */
+#ifndef TEST_ZBUFFER_HELP_H
+#define TEST_ZBUFFER_HELP_H
+
+#include "glfix.h"
+
+void zbuffer_vtx3(double x, double y, double z);
+long zbuffer_read_z(int x, int y);
+unsigned zbuffer_read_rgba(int x, int y);
+void zbuffer_clear_all(unsigned rgba);
+
+#endif
