@@ -112,8 +112,10 @@ SCENE_OBJ  := $(patsubst cmd/%.c,$(BUILD)/cmd/%.o,cmd/scene.c $(SCENE_PARTS))
 
 TEST_SRC := $(wildcard test/test_*.c)
 TEST_BIN := $(TEST_SRC:test/%.c=$(BUILD)/test/%)
-# every test/*.c that is not a test_*.c program is shared test code
-TEST_COMMON := $(filter-out test/test_%.c,$(wildcard test/*.c))
+# every test/*.c that is not a test_*.c program is shared test code (but
+# render_scene_help.c, which needs the scene code: see the scene tests)
+TEST_COMMON := $(filter-out test/test_%.c test/render_scene_help.c,\
+                            $(wildcard test/*.c))
 TEST_COMMON_OBJ := $(TEST_COMMON:test/%.c=$(BUILD)/test/%.o)
 
 .PHONY: all lib tools test check test-run demo deps clean distclean \
@@ -358,11 +360,14 @@ IRISRENDER_OBJ := $(patsubst cmd/%.c,$(BUILD)/cmd/%.o,\
 $(IRISRENDER_OBJ): ALL_CPPFLAGS += -Icmd
 $(TOOLBIN)/irisrender $(INST_DIR)/bin/irisrender: $(IRISRENDER_OBJ)
 
-# the scene tests draw through the renderer's own scene code (SCENE_OBJ)
-$(BUILD)/test/test_render_scene: $(BUILD)/test/test_render_scene.o \
+# the scene tests (test/test_render_scene_*.c) draw through the
+# renderer's own scene code (SCENE_OBJ), with their helpers
+RENDER_SCENE_TESTS := $(patsubst test/%.c,$(BUILD)/test/%,\
+                          $(wildcard test/test_render_scene_*.c))
+$(RENDER_SCENE_TESTS): %: %.o $(BUILD)/test/render_scene_help.o \
         $(SCENE_OBJ) $(TEST_COMMON_OBJ) $(LIB_A)
 	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
-$(BUILD)/test/test_render_scene.o: cmd/scene.h
+$(RENDER_SCENE_TESTS:=.o) $(BUILD)/test/render_scene_help.o: cmd/scene.h
 
 .PHONY: demo-run
 demo: deps
