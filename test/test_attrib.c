@@ -114,7 +114,7 @@ static void stack_depth_and_unbalanced_pops(void)
     winclose(gid);
 }
 
-static void recorded_in_objects(void)
+static void attributes_recorded_in_objects(void)
 {
     long gid = fx_open(8, 8, 0);
     linewidth(2);
@@ -136,6 +136,6 @@ int main(void)
 {
     TEST_RUN(listed_attributes_come_back);
     TEST_RUN(stack_depth_and_unbalanced_pops);
-    TEST_RUN(recorded_in_objects);
+    TEST_RUN(attributes_recorded_in_objects);
     return test_finish();
 }

@@ -54,6 +54,7 @@ for tool in $tools; do
                sort -u); do
         grep -q -- "Fl \\\\-${o#--}\\b" "$page" || missing="$missing $o"
     done
-    if [ -z "$missing" ]; then ok "$tool(1) documents every option of --help"
-    else notok "$tool(1) documents every option of --help" "missing:$missing"; fi
+    what="installed $tool(1) documents every option of --help"
+    if [ -z "$missing" ]; then ok "$what"
+    else notok "$what" "missing:$missing"; fi
 done

@@ -298,6 +298,17 @@ static void lines(void)
     winclose(gid);
 }
 
+/* Each case once per thread count, named with it, so that every case
+ * name of the suite is unique. */
+static void run_at_threads(const char *name, test_fn fn)
+{
+    char full[128];
+    snprintf(full, sizeof full, "%s at %d thread%s", name, threads_now,
+             threads_now > 1 ? "s" : "");
+    test_run(full, fn);
+}
+#define GOLDEN_RUN(fn) run_at_threads(#fn, fn)
+
 /* Every picture at 1, 2 and 3 drawing threads: each matches its golden
  * image, and 2 and 3 threads match 1 bit for bit. */
 int main(void)
@@ -306,11 +317,11 @@ int main(void)
         irisgl_set_threads(threads_now);
         test_note("%d drawing thread%s", threads_now,
                   threads_now > 1 ? "s" : "");
-        TEST_RUN(lit_sphere);
-        TEST_RUN(flat_vs_gouraud);
-        TEST_RUN(intersecting_pair);
-        TEST_RUN(concave_polygons);
-        TEST_RUN(lines);
+        GOLDEN_RUN(lit_sphere);
+        GOLDEN_RUN(flat_vs_gouraud);
+        GOLDEN_RUN(intersecting_pair);
+        GOLDEN_RUN(concave_polygons);
+        GOLDEN_RUN(lines);
     }
     return test_finish();
 }

@@ -265,7 +265,7 @@ static void widths_and_smoothing(void)
     winclose(gid);
 }
 
-static void recorded_in_objects(void)
+static void linestyles_recorded_in_objects(void)
 {
     long gid = fx_window(16, 16, 0);
     deflinestyle(4, 0x0f0f);
@@ -326,7 +326,7 @@ int main(void)
     TEST_RUN(point_sizes);
     TEST_RUN(stippled_rects);
     TEST_RUN(widths_and_smoothing);
-    TEST_RUN(recorded_in_objects);
+    TEST_RUN(linestyles_recorded_in_objects);
     TEST_RUN(bad_styles_warn_once);
     return test_finish();
 }

@@ -19,7 +19,7 @@ rc=$?
 check "an over-long scene line is exit 1" [ "$rc" -eq 1 ]
 check "... named by file and line, with the cap" \
     grep -q "long.scene:2: line longer than 1048576 bytes" "$T/err"
-check "... with no output file" [ ! -e "$T/long.png" ]
+check "... with no output file (over-long line)" [ ! -e "$T/long.png" ]
 check "... and a message of one short line" \
     [ "$(wc -c <"$T/err")" -lt 400 ]
 
@@ -30,7 +30,7 @@ $R -s 16x12 "$T/nul.scene" -o "$T/nul.png" 2>"$T/err"
 rc=$?
 check "a NUL byte in a scene is exit 1 at its line" \
     [ "$rc" -eq 1 ] && grep -q "nul.scene:1: NUL byte" "$T/err"
-check "... with no output file" [ ! -e "$T/nul.png" ]
+check "... with no output file (NUL byte)" [ ! -e "$T/nul.png" ]
 
 # 20000 x 20000 is 4e8 pixels, beyond the writers' 2^28: refused before
 # the window is opened (drawing it took 15 s and 4.7 GB).
@@ -41,13 +41,13 @@ took=$(($(date +%s) - start))
 check "-s 20000x20000 is exit 1" [ "$rc" -eq 1 ]
 check "... saying the image is too large" grep -q "too large" "$T/err"
 check "... before drawing (under 5 s here, $took s)" [ "$took" -lt 5 ]
-check "... with no output file" [ ! -e "$T/huge.png" ]
+check "... with no output file (20000 x 20000)" [ ! -e "$T/huge.png" ]
 
 for pat in '%999999999d' '%0300d' '%64d'; do
     $R -s 16x12 scenes/bridge.scene -o "$T/w$pat.png" 2>"$T/err"
     rc=$?
     check "-o $pat.png is a usage error (exit 2)" [ "$rc" -eq 2 ]
-    check "... that says the width limit" grep -q "at most 63" "$T/err"
+    check "... that says the width limit ($pat)" grep -q "at most 63" "$T/err"
 done
 $R -s 16x12 --frames 2 scenes/bridge.scene -o "$T/w%063d.png" 2>"$T/err"
 check "-o %063d.png is accepted, padded to 63 digits" \
