@@ -7,6 +7,7 @@
 #include "base.h"
 #include "glfix.h"
 #include "harness.h"
+
 #include <arpa/inet.h>
 #include <math.h>
 #include <netinet/in.h>

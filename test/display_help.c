@@ -136,8 +136,10 @@ uint32_t *display_read_xwd(const char *path, int *w, int *h)
     unsigned char *d = (unsigned char *)test_slurp(path, &len);
     uint32_t *px = NULL;
     if (d && len >= 100) {
-        uint32_t hsize = display_be32(d), bpl = display_be32(d + 48), bpp = display_be32(d + 44);
-        uint32_t rm = display_be32(d + 56), gm = display_be32(d + 60), bm = display_be32(d + 64);
+        uint32_t hsize = display_be32(d), bpl = display_be32(d + 48),
+                 bpp = display_be32(d + 44);
+        uint32_t rm = display_be32(d + 56), gm = display_be32(d + 60),
+                 bm = display_be32(d + 64);
         uint32_t ncolors = display_be32(d + 76), order = display_be32(d + 28);
         size_t off = hsize + (size_t)ncolors * 12;
         uint32_t bytes;                 /* per pixel, as stored */
@@ -218,7 +220,8 @@ const char *display_xvfb_skip_reason(void)
     free(probe);
     if (no_sdl)
         return "libirisgl was built without SDL2";
-    if ((display_xvfb = display_start_xvfb(display_dpy, sizeof display_dpy)) < 0)
+    display_xvfb = display_start_xvfb(display_dpy, sizeof display_dpy);
+    if (display_xvfb < 0)
         return "Xvfb did not start";
     return NULL;
 }

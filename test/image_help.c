@@ -8,6 +8,7 @@
 #include "glfix.h"
 #include "harness.h"
 #include "image.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <limits.h>
@@ -194,7 +195,8 @@ void image_png_roundtrip(const char *path, int w, int h, int has_alpha)
 
     CHECK(igl_image_write(path, &img, err, sizeof err) == 0,
           "write %s failed: %s", path, err);
-    CHECK(image_png_header(path, &hw, &hh, &depth, &ctype), "%s: no IHDR", path);
+    CHECK(image_png_header(path, &hw, &hh, &depth, &ctype), "%s: no IHDR",
+          path);
     CHECK(hw == (unsigned)w && hh == (unsigned)h, "IHDR %ux%u, want %dx%d", hw,
           hh, w, h);
     CHECK(depth == 8, "bit depth %d, want 8", depth);

@@ -6,6 +6,7 @@
 
 #include "glfix.h"
 #include "harness.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

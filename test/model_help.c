@@ -7,6 +7,7 @@
 #include "base.h"
 #include "harness.h"
 #include "irisgl.h"
+
 #include <locale.h>
 #include <stdarg.h>
 #include <math.h>

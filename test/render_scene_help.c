@@ -7,6 +7,7 @@
 #include "harness.h"
 #include "vec.h"
 #include "../cmd/scene.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

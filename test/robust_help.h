@@ -10,6 +10,7 @@
 #include "harness.h"
 
 void robust_vtx4(double x, double y, double z, double w);
+
 void robust_blank(void);
 
 /* Every case runs in a child process with a watchdog, so a case that
@@ -17,7 +18,9 @@ void robust_blank(void);
  * "not ok" and the rest still run.  The child prints the case's own
  * line; exit status 0 = passed, 10 = failed. */
 enum { WATCHDOG_SECONDS = 10 };
+
 extern int robust_any_child_failed;
+
 void robust_run_in_child(const char *name, test_fn fn);
 
 #define CHILD_RUN(fn) robust_run_in_child(#fn, fn)

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: replay and fading, bad input, garbage, an unopenable
- * source, a UDP feed and the picture.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_ais_feeds.c - irisrender --ais (docs/ais.md), run as a user runs it, on
  * sentences this file encodes itself: an ITU-R M.1371 bit writer, the
@@ -20,6 +17,9 @@
  *
  *   test_ais --write-harbour FILE   writes the synthetic harbour log of
  *                                   test/data/ais/ (see harbour below)
+ *
+ * This program: replay and fading, bad input, garbage, an unopenable
+ * source, a UDP feed and the picture.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "base.h"

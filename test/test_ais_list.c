@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: --list (positions, static data, own ship, dead
- * reckoning, the harbour log); `test_ais_list --write-harbour FILE`.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_ais_list.c - irisrender --ais (docs/ais.md), run as a user runs it, on
  * sentences this file encodes itself: an ITU-R M.1371 bit writer, the
@@ -20,6 +17,9 @@
  *
  *   test_ais --write-harbour FILE   writes the synthetic harbour log of
  *                                   test/data/ais/ (see harbour below)
+ *
+ * This program: --list (positions, static data, own ship, dead
+ * reckoning, the harbour log); `test_ais_list --write-harbour FILE`.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "base.h"

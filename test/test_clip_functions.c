@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the clipper's own functions igl_clip_polygon,
- * igl_clip_line and igl_clip_outcode.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_clip_functions.c - homogeneous clipping (docs/design.md, "Clipping"): the
  * near plane with colour and z interpolated at the clip points, polygons
@@ -12,6 +9,9 @@
  * Expected values are worked out from the projection by hand (in the
  * comments) or in double precision in the test, never read back from
  * the library.
+ *
+ * This program: the clipper's own functions igl_clip_polygon,
+ * igl_clip_line and igl_clip_outcode.
  */
 #include "clip.h"
 #include "harness.h"

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: clipping seen in drawn pictures (the near plane,
- * polygons outside each plane, w <= 0, the ocean, shared edges).
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_clip_scenes.c - homogeneous clipping (docs/design.md, "Clipping"): the
  * near plane with colour and z interpolated at the clip points, polygons
@@ -12,6 +9,9 @@
  * Expected values are worked out from the projection by hand (in the
  * comments) or in double precision in the test, never read back from
  * the library.
+ *
+ * This program: clipping seen in drawn pictures (the near plane,
+ * polygons outside each plane, w <= 0, the ocean, shared edges).
  */
 #include "clip.h"
 #include "harness.h"

@@ -1,6 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: without a desktop, and IRISGL_DISPLAY's values.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_display_headless.c - the live window (IRISGL_DISPLAY=window).
  *
@@ -16,6 +14,8 @@
  * them in what lrectread reads.
  * When Xvfb, xdotool or xwd is missing, or the library was built without
  * SDL2, the Xvfb case prints "ok - ... # SKIP reason".
+ *
+ * This program: without a desktop, and IRISGL_DISPLAY's values.
  */
 #include <errno.h>
 #include <fcntl.h>

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the window under Xvfb, irisrender's window, a display
- * lost mid-run, timers at retraces.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_display_live.c - the live window (IRISGL_DISPLAY=window).
  *
@@ -17,6 +14,9 @@
  * them in what lrectread reads.
  * When Xvfb, xdotool or xwd is missing, or the library was built without
  * SDL2, the Xvfb case prints "ok - ... # SKIP reason".
+ *
+ * This program: the window under Xvfb, irisrender's window, a display
+ * lost mid-run, timers at retraces.
  */
 #include <errno.h>
 #include <fcntl.h>

@@ -1,6 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: dopup's menus and the cursor glyph under Xvfb.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_display_menus.c - the live window (IRISGL_DISPLAY=window).
  *
@@ -16,6 +14,8 @@
  * them in what lrectread reads.
  * When Xvfb, xdotool or xwd is missing, or the library was built without
  * SDL2, the Xvfb case prints "ok - ... # SKIP reason".
+ *
+ * This program: dopup's menus and the cursor glyph under Xvfb.
  */
 #include <errno.h>
 #include <fcntl.h>

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: PNG and EXR round trips, orientation, the EXR reader
- * and the float-to-half conversion.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_image_formats.c - the image-output stage (lib/image*.c): PNG and EXR round
  * trips, orientation, the atomic replace and its failure modes, the size
@@ -9,6 +6,9 @@
  *
  * Every case works in its own directory under $BUILD/test/image/, so
  * "no temporary file left behind" can be checked by listing it.
+ *
+ * This program: PNG and EXR round trips, orientation, the EXR reader
+ * and the float-to-half conversion.
  */
 #include "exr_read.h"
 #include "glfix.h"

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the terms of the equation (emission, ambient,
- * diffuse, specular, clamping, defaults, local viewer, attenuation, spot).
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_light_terms.c - the lighting stage against colours computed here by hand
  * from the thesis's equation (chapter II) as docs/design.md "Lighting"
@@ -22,6 +19,9 @@
  * are object coordinates, 4 pixels per unit and pixel (16,16) sits just
  * above and right of the origin.  Pixels are compared with CHECK_RGB:
  * within 1/255 plus rounding of 255 * the expected value.
+ *
+ * This program: the terms of the equation (emission, ambient,
+ * diffuse, specular, clamping, defaults, local viewer, attenuation, spot).
  */
 #include "glfix.h"
 #include "harness.h"

@@ -1,12 +1,12 @@
-/* SPDX-License-Identifier: MIT *
- * This program: ADDNORM's normals.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_model_normals.c - the model-format library (lib/model/) through its
  * public API: ADDNORM's normals (outward, Newell, Area, crease angle,
  * tolerance), the ship coordinate, object data and materials.lib readers
  * with their file:line errors, the object data writer and OBJMAKER's
  * generated C, plus fuzzing of every reader.
+ *
+ * This program: ADDNORM's normals.
  */
 #include "base.h"
 #include "harness.h"

@@ -1,12 +1,12 @@
-/* SPDX-License-Identifier: MIT *
- * This program: OBJMAKER's generated C.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_model_objmaker.c - the model-format library (lib/model/) through its
  * public API: ADDNORM's normals (outward, Newell, Area, crease angle,
  * tolerance), the ship coordinate, object data and materials.lib readers
  * with their file:line errors, the object data writer and OBJMAKER's
  * generated C, plus fuzzing of every reader.
+ *
+ * This program: OBJMAKER's generated C.
  */
 #include "base.h"
 #include "harness.h"

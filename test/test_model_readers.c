@@ -1,13 +1,13 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the readers and the writer, their file:line errors,
- * fuzzing, materials.lib.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_model_readers.c - the model-format library (lib/model/) through its
  * public API: ADDNORM's normals (outward, Newell, Area, crease angle,
  * tolerance), the ship coordinate, object data and materials.lib readers
  * with their file:line errors, the object data writer and OBJMAKER's
  * generated C, plus fuzzing of every reader.
+ *
+ * This program: the readers and the writer, their file:line errors,
+ * fuzzing, materials.lib.
  */
 #include "base.h"
 #include "harness.h"

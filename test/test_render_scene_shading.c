@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: flat against Gouraud, lighting off, backface removal
- * alone, the default scene, 1, 2 and 3 threads.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_render_scene_shading.c - the renderer's scene code (cmd/scene.c), linked
  * in: every statement of the scene format parsed (a table), every kind of
@@ -16,6 +13,9 @@
  * Images are small (at most 320x240) so the whole program runs in a
  * second or two, sanitizers included.  The ship models are the build's
  * ($BUILD/ships), the materials the tree's materials.lib.
+ *
+ * This program: flat against Gouraud, lighting off, backface removal
+ * alone, the default scene, 1, 2 and 3 threads.
  */
 #include "harness.h"
 #include "vec.h"

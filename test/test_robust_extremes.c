@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: NaN, infinities, 1e30, w <= 0, huge viewports, huge
- * and degenerate polygons, lines and points.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_robust_extremes.c - never crash, never write out of bounds, whatever the
  * program does (docs/design.md, "Errors"): calls before winopen, misused
@@ -16,6 +13,9 @@
  * runs in its own child process (forked from a parent that opened no
  * window), so each starts with no kind reported yet, and a case that
  * crashes or hangs fails on its own instead of taking the rest along.
+ *
+ * This program: NaN, infinities, 1e30, w <= 0, huge viewports, huge
+ * and degenerate polygons, lines and points.
  */
 #include "harness.h"
 #include "irisgl.h"

@@ -1,6 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the fixed-seed fuzz loop.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_robust_fuzz.c - never crash, never write out of bounds, whatever the
  * program does (docs/design.md, "Errors"): calls before winopen, misused
@@ -15,6 +13,8 @@
  * runs in its own child process (forked from a parent that opened no
  * window), so each starts with no kind reported yet, and a case that
  * crashes or hangs fails on its own instead of taking the rest along.
+ *
+ * This program: the fixed-seed fuzz loop.
  */
 #include "harness.h"
 #include "irisgl.h"

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: backface/frontface, Figure 3.3, front and back
- * buffers, lrectread/lrectwrite packing, colour-map mode, the clear area.
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_zbuffer_buffers.c - hidden surfaces and the framebuffer (docs/design.md,
  * "Depth"): drawing-order independence with the z-buffer, every
@@ -12,6 +9,9 @@
  * Expected z values come from the projection worked out in double
  * precision in the test; expected pictures from drawing each polygon
  * alone and choosing, per pixel, the nearest one.
+ *
+ * This program: backface/frontface, Figure 3.3, front and back
+ * buffers, lrectread/lrectwrite packing, colour-map mode, the clear area.
  */
 #include "harness.h"
 #include "irisgl.h"

@@ -1,7 +1,4 @@
-/* SPDX-License-Identifier: MIT *
- * This program: the z-buffer (order independence, zfunction,
- * zwritemask, lsetdepth, czclear/zclear).
- */
+/* SPDX-License-Identifier: MIT */
 /*
  * test_zbuffer_depth.c - hidden surfaces and the framebuffer (docs/design.md,
  * "Depth"): drawing-order independence with the z-buffer, every
@@ -12,6 +9,9 @@
  * Expected z values come from the projection worked out in double
  * precision in the test; expected pictures from drawing each polygon
  * alone and choosing, per pixel, the nearest one.
+ *
+ * This program: the z-buffer (order independence, zfunction,
+ * zwritemask, lsetdepth, czclear/zclear).
  */
 #include "harness.h"
 #include "irisgl.h"

@@ -7,6 +7,7 @@
 #include "harness.h"
 #include "irisgl.h"
 #include "glfix.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
