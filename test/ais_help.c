@@ -22,7 +22,7 @@
 #include <unistd.h>
 
 /* The low width bits of value (width <= 64), most significant first. */
-void ais_put(struct bits *w, long long value, int width)
+void at_put(struct bits *w, long long value, int width)
 {
     int i;
 
@@ -31,24 +31,24 @@ void ais_put(struct bits *w, long long value, int width)
 }
 
 /* M.1371 6-bit text: '@' (0) .. '_' (31), ' ' (32) .. '?' (63). */
-void ais_put_text(struct bits *w, const char *s, int chars)
+void at_put_text(struct bits *w, const char *s, int chars)
 {
     int i;
 
     for (i = 0; i < chars; i++) {
         int c = i < (int)strlen(s) ? (unsigned char)s[i] : '@';
-        ais_put(w, c >= 64 ? c - 64 : c, 6);
+        at_put(w, c >= 64 ? c - 64 : c, 6);
     }
 }
 
 /* Longitude and latitude in 1/10000 minute, two's complement. */
-void ais_put_lonlat(struct bits *w, double lon, double lat)
+void at_put_lonlat(struct bits *w, double lon, double lat)
 {
-    ais_put(w, (long long)llround(lon * 600000) & 0xfffffff, 28);
-    ais_put(w, (long long)llround(lat * 600000) & 0x7ffffff, 27);
+    at_put(w, (long long)llround(lon * 600000) & 0xfffffff, 28);
+    at_put(w, (long long)llround(lat * 600000) & 0x7ffffff, 27);
 }
 
-void ais_armour(const struct bits *w, char *out, int *fill)
+void at_armour(const struct bits *w, char *out, int *fill)
 {
     int i, k = 0, nchars = (w->n + 5) / 6;
 
@@ -67,7 +67,7 @@ void ais_armour(const struct bits *w, char *out, int *fill)
     *fill = nchars * 6 - w->n;
 }
 
-unsigned ais_checksum(const char *body)
+unsigned at_checksum(const char *body)
 {
     unsigned x = 0;
 
@@ -75,7 +75,7 @@ unsigned ais_checksum(const char *body)
         x ^= (unsigned char)*body++;
     return x;
 }
-void ais_addf(struct text *t, const char *fmt, ...)
+void at_addf(struct text *t, const char *fmt, ...)
 {
     va_list ap;
     int need;
@@ -96,20 +96,20 @@ void ais_addf(struct text *t, const char *fmt, ...)
 }
 
 /* One NMEA sentence from its body (between '$'/'!' and '*'). */
-void ais_sentence(struct text *t, char start, const char *body)
+void at_sentence(struct text *t, char start, const char *body)
 {
-    ais_addf(t, "%c%s*%02X\r\n", start, body, ais_checksum(body));
+    at_addf(t, "%c%s*%02X\r\n", start, body, at_checksum(body));
 }
 
 /* The message in as many !AIVDM (or !AIVDO) fragments as 60 payload
  * characters each need; seq is the multi-part sequential id. */
-int ais_next_seq;
-void ais_emit(struct text *t, const struct bits *w, const char *talker)
+int at_next_seq;
+void at_emit(struct text *t, const struct bits *w, const char *talker)
 {
     char pay[100], body[160];
-    int fill, len, parts, i, seq = ais_next_seq++ % 10;
+    int fill, len, parts, i, seq = at_next_seq++ % 10;
 
-    ais_armour(w, pay, &fill);
+    at_armour(w, pay, &fill);
     len = (int)strlen(pay);
     parts = (len + 59) / 60;
     for (i = 0; i < parts; i++) {
@@ -119,120 +119,120 @@ void ais_emit(struct text *t, const struct bits *w, const char *talker)
             snprintf(seqs, sizeof seqs, "%d", seq);
         snprintf(body, sizeof body, "%s,%d,%d,%s,A,%.*s,%d", talker, parts,
                  i + 1, seqs, n, pay + i * 60, i == parts - 1 ? fill : 0);
-        ais_sentence(t, '!', body);
+        at_sentence(t, '!', body);
     }
 }
 
-int ais_heading_field(double h)
+int at_heading_field(double h)
 {
     return h < 0 ? 511 : (int)lround(h) % 360;
 }
 
 /* Every message starts with its type, the repeat indicator and the MMSI. */
-void ais_put_header(struct bits *w, int type, unsigned long mmsi)
+void at_put_header(struct bits *w, int type, unsigned long mmsi)
 {
-    ais_put(w, type, 6);
-    ais_put(w, 0, 2);
-    ais_put(w, (long long)mmsi, 30);
+    at_put(w, type, 6);
+    at_put(w, 0, 2);
+    at_put(w, (long long)mmsi, 30);
 }
 
 /* The run of fields types 1-3, 18 and 19 share: speed over ground
  * (0.1 kn), position accuracy, longitude, latitude, course over ground
  * (0.1 degree), true heading (511: not available), UTC second. */
-void ais_put_motion(struct bits *w, const struct vessel *v, int accuracy,
-                       int second)
+void at_put_motion(struct bits *w, const struct vessel *v, int accuracy,
+                   int second)
 {
-    ais_put(w, (long long)lround(v->sog * 10), 10);
-    ais_put(w, accuracy, 1);
-    ais_put_lonlat(w, v->lon, v->lat);
-    ais_put(w, (long long)lround(v->cog * 10) % 3600, 12);
-    ais_put(w, ais_heading_field(v->heading), 9);
-    ais_put(w, second, 6);
+    at_put(w, (long long)lround(v->sog * 10), 10);
+    at_put(w, accuracy, 1);
+    at_put_lonlat(w, v->lon, v->lat);
+    at_put(w, (long long)lround(v->cog * 10) % 3600, 12);
+    at_put(w, at_heading_field(v->heading), 9);
+    at_put(w, second, 6);
 }
 
 /* Metres from the position's reference point to bow, stern, port and
  * starboard (types 5, 19 and 24 B). */
-void ais_put_dimensions(struct bits *w, const struct vessel *v)
+void at_put_dimensions(struct bits *w, const struct vessel *v)
 {
-    ais_put(w, v->bow, 9);
-    ais_put(w, v->stern, 9);
-    ais_put(w, v->port, 6);
-    ais_put(w, v->starboard, 6);
+    at_put(w, v->bow, 9);
+    at_put(w, v->stern, 9);
+    at_put(w, v->port, 6);
+    at_put(w, v->starboard, 6);
 }
 
 /* Types 1, 2, 3: the class A position report (M.1371 table 45). */
-void ais_msg_position(struct text *t, int type, const struct vessel *v,
-                         int second, const char *talker)
+void at_msg_position(struct text *t, int type, const struct vessel *v,
+                     int second, const char *talker)
 {
     struct bits w = {.n = 0};
 
-    ais_put_header(&w, type, v->mmsi);
-    ais_put(&w, 0, 4);                      /* under way using engine */
-    ais_put(&w, -128, 8);                   /* rate of turn: not available */
-    ais_put_motion(&w, v, 1, second);
-    ais_put(&w, 0, 2);
-    ais_put(&w, 0, 3);
-    ais_put(&w, 0, 1);
-    ais_put(&w, 0, 19);
-    ais_emit(t, &w, talker);
+    at_put_header(&w, type, v->mmsi);
+    at_put(&w, 0, 4);                      /* under way using engine */
+    at_put(&w, -128, 8);                   /* rate of turn: not available */
+    at_put_motion(&w, v, 1, second);
+    at_put(&w, 0, 2);
+    at_put(&w, 0, 3);
+    at_put(&w, 0, 1);
+    at_put(&w, 0, 19);
+    at_emit(t, &w, talker);
 }
 
 /* Type 5: static and voyage data, two fragments (table 49). */
-void ais_msg_static(struct text *t, const struct vessel *v)
+void at_msg_static(struct text *t, const struct vessel *v)
 {
     struct bits w = {.n = 0};
 
-    ais_put_header(&w, 5, v->mmsi);
-    ais_put(&w, 0, 2);
-    ais_put(&w, 9000000 + (long long)(v->mmsi % 999999), 30);   /* IMO */
-    ais_put_text(&w, "PA1234", 7);
-    ais_put_text(&w, v->name, 20);
-    ais_put(&w, v->shiptype, 8);
-    ais_put_dimensions(&w, v);
-    ais_put(&w, 1, 4);
-    ais_put(&w, 12, 4);
-    ais_put(&w, 22, 5);
-    ais_put(&w, 12, 5);
-    ais_put(&w, 30, 6);
-    ais_put(&w, 85, 8);
-    ais_put_text(&w, "ROTTERDAM", 20);
-    ais_put(&w, 0, 1);
-    ais_put(&w, 0, 1);
-    ais_emit(t, &w, "AIVDM");
+    at_put_header(&w, 5, v->mmsi);
+    at_put(&w, 0, 2);
+    at_put(&w, 9000000 + (long long)(v->mmsi % 999999), 30);   /* IMO */
+    at_put_text(&w, "PA1234", 7);
+    at_put_text(&w, v->name, 20);
+    at_put(&w, v->shiptype, 8);
+    at_put_dimensions(&w, v);
+    at_put(&w, 1, 4);
+    at_put(&w, 12, 4);
+    at_put(&w, 22, 5);
+    at_put(&w, 12, 5);
+    at_put(&w, 30, 6);
+    at_put(&w, 85, 8);
+    at_put_text(&w, "ROTTERDAM", 20);
+    at_put(&w, 0, 1);
+    at_put(&w, 0, 1);
+    at_emit(t, &w, "AIVDM");
 }
 
 /* NMEA ddmm.mmmm,N / dddmm.mmmm,E */
-void ais_fmt_lat(char *buf, size_t n, double lat)
+void at_fmt_lat(char *buf, size_t n, double lat)
 {
     double a = fabs(lat), d = floor(a);
     snprintf(buf, n, "%02.0f%07.4f,%c", d, (a - d) * 60, lat < 0 ? 'S' : 'N');
 }
 
-void ais_fmt_lon(char *buf, size_t n, double lon)
+void at_fmt_lon(char *buf, size_t n, double lon)
 {
     double a = fabs(lon), d = floor(a);
     snprintf(buf, n, "%03.0f%07.4f,%c", d, (a - d) * 60, lon < 0 ? 'W' : 'E');
 }
 
 /* $GPRMC, $GPGGA and $HEHDT for the receiver at second tod of the day. */
-void ais_gps(struct text *t, double tod, double lat, double lon,
-                double heading)
+void at_gps(struct text *t, double tod, double lat, double lon,
+            double heading)
 {
     char body[200], la[32], lo[32], hms[16];
     int h = (int)(tod / 3600), m = (int)fmod(tod / 60, 60);
     double s = fmod(tod, 60);
 
     snprintf(hms, sizeof hms, "%02d%02d%05.2f", h, m, s);
-    ais_fmt_lat(la, sizeof la, lat);
-    ais_fmt_lon(lo, sizeof lo, lon);
+    at_fmt_lat(la, sizeof la, lat);
+    at_fmt_lon(lo, sizeof lo, lon);
     snprintf(body, sizeof body, "GPRMC,%s,A,%s,%s,0.0,%.1f,221226,,,A", hms,
              la, lo, heading);
-    ais_sentence(t, '$', body);
+    at_sentence(t, '$', body);
     snprintf(body, sizeof body, "GPGGA,%s,%s,%s,1,09,0.9,5.0,M,47.0,M,,",
              hms, la, lo);
-    ais_sentence(t, '$', body);
+    at_sentence(t, '$', body);
     snprintf(body, sizeof body, "HEHDT,%.1f,T", heading);
-    ais_sentence(t, '$', body);
+    at_sentence(t, '$', body);
 }
 
 /* ====================================================================== */
@@ -241,8 +241,8 @@ void ais_gps(struct text *t, double tod, double lat, double lon,
 
 /* Great-circle distance (haversine) and initial true bearing on a sphere
  * of the mean earth radius. */
-void ais_great_circle(double lat1, double lon1, double lat2, double lon2,
-                         double *range, double *bearing)
+void at_great_circle(double lat1, double lon1, double lat2, double lon2,
+                     double *range, double *bearing)
 {
     const double r = 6371008.8;
     double p1 = lat1 * DEG, p2 = lat2 * DEG, dl = (lon2 - lon1) * DEG;
@@ -256,8 +256,8 @@ void ais_great_circle(double lat1, double lon1, double lat2, double lon2,
 }
 
 /* A point range metres from (lat, lon) on bearing b (sphere). */
-void ais_destination(double lat, double lon, double range, double b,
-                        double *lat2, double *lon2)
+void at_destination(double lat, double lon, double range, double b,
+                    double *lat2, double *lon2)
 {
     const double r = 6371008.8;
     double d = range / r, p1 = lat * DEG, br = b * DEG;
@@ -272,13 +272,13 @@ void ais_destination(double lat, double lon, double range, double b,
 /* Running irisrender                                                     */
 /* ====================================================================== */
 
-const char *ais_case_dir(const char *name)
+const char *at_case_dir(const char *name)
 {
     return test_case_dir("ais", name);
 }
 
-const char *ais_write_log(const char *dir, const char *name,
-                             const struct text *t)
+const char *at_write_log(const char *dir, const char *name,
+                         const struct text *t)
 {
     static char path[4][800];
     static int k;
@@ -294,13 +294,13 @@ const char *ais_write_log(const char *dir, const char *name,
     return p;
 }
 
-int ais_run(const char *args, char **out)
+int at_run(const char *args, char **out)
 {
     return test_irisrender(args, out);
 }
 
 /* The --list lines of out (the lines with four tabs). */
-int ais_parse_list(const char *out, struct listed *l, int max)
+int at_parse_list(const char *out, struct listed *l, int max)
 {
     int n = 0;
     const char *line = out;
@@ -322,8 +322,8 @@ int ais_parse_list(const char *out, struct listed *l, int max)
     return n;
 }
 
-const struct listed *ais_find(const struct listed *l, int n,
-                                 unsigned long mmsi)
+const struct listed *at_find(const struct listed *l, int n,
+                             unsigned long mmsi)
 {
     int i;
 
@@ -333,27 +333,27 @@ const struct listed *ais_find(const struct listed *l, int n,
     return NULL;
 }
 
-double ais_angle_diff(double a, double b)
+double at_angle_diff(double a, double b)
 {
     double d = fmod(a - b + 540, 360) - 180;
     return fabs(d);
 }
 
 /* Checks one vessel's --list line against the great circle from own. */
-void ais_check_placed(const struct listed *l, int n,
-                         const struct vessel *v, double lat0, double lon0)
+void at_check_placed(const struct listed *l, int n,
+                     const struct vessel *v, double lat0, double lon0)
 {
-    const struct listed *got = ais_find(l, n, v->mmsi);
+    const struct listed *got = at_find(l, n, v->mmsi);
     double range, bearing;
 
-    ais_great_circle(lat0, lon0, v->lat, v->lon, &range, &bearing);
+    at_great_circle(lat0, lon0, v->lat, v->lon, &range, &bearing);
     CHECK(got, "%09lu not listed", v->mmsi);
     if (!got)
         return;
     CHECK(fabs(got->range - range) <= 0.01 * range,
           "%09lu: range %.1f, great circle %.1f (over 1%%)", v->mmsi,
           got->range, range);
-    CHECK(ais_angle_diff(got->bearing, bearing) <= 0.5,
+    CHECK(at_angle_diff(got->bearing, bearing) <= 0.5,
           "%09lu: bearing %.2f, great circle %.2f (over 0.5 deg)", v->mmsi,
           got->bearing, bearing);
 }
@@ -361,7 +361,7 @@ void ais_check_placed(const struct listed *l, int n,
 /* The sentences are decoded by gpsdecode, a Debian package of its own
  * (make deps): without it the program prints one skip line for what and
  * runs no case.  Also ignores SIGPIPE (a renderer that ends early). */
-int ais_have_gpsdecode(const char *what)
+int at_have_gpsdecode(const char *what)
 {
     signal(SIGPIPE, SIG_IGN);
     if (system("command -v gpsdecode >/dev/null 2>&1") != 0) {

@@ -26,17 +26,17 @@ struct bits {
 };
 
 /* The low width bits of value (width <= 64), most significant first. */
-void ais_put(struct bits *w, long long value, int width);
+void at_put(struct bits *w, long long value, int width);
 
 /* M.1371 6-bit text: '@' (0) .. '_' (31), ' ' (32) .. '?' (63). */
-void ais_put_text(struct bits *w, const char *s, int chars);
+void at_put_text(struct bits *w, const char *s, int chars);
 
 /* Longitude and latitude in 1/10000 minute, two's complement. */
-void ais_put_lonlat(struct bits *w, double lon, double lat);
+void at_put_lonlat(struct bits *w, double lon, double lat);
 
-void ais_armour(const struct bits *w, char *out, int *fill);
+void at_armour(const struct bits *w, char *out, int *fill);
 
-unsigned ais_checksum(const char *body);
+unsigned at_checksum(const char *body);
 
 /* Appends to a growing text buffer. */
 struct text {
@@ -44,15 +44,15 @@ struct text {
     size_t n, cap;
 };
 
-void ais_addf(struct text *t, const char *fmt, ...)
+void at_addf(struct text *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
 /* One NMEA sentence from its body (between '$'/'!' and '*'). */
-void ais_sentence(struct text *t, char start, const char *body);
+void at_sentence(struct text *t, char start, const char *body);
 
-extern int ais_next_seq;
+extern int at_next_seq;
 
-void ais_emit(struct text *t, const struct bits *w, const char *talker);
+void at_emit(struct text *t, const struct bits *w, const char *talker);
 
 /* ---- the messages ----------------------------------------------------- */
 
@@ -65,36 +65,36 @@ struct vessel {
     double sog, cog, heading;   /* knots, degrees; heading < 0: 511 */
 };
 
-int ais_heading_field(double h);
+int at_heading_field(double h);
 
 /* Every message starts with its type, the repeat indicator and the MMSI. */
-void ais_put_header(struct bits *w, int type, unsigned long mmsi);
+void at_put_header(struct bits *w, int type, unsigned long mmsi);
 
 /* The run of fields types 1-3, 18 and 19 share: speed over ground
  * (0.1 kn), position accuracy, longitude, latitude, course over ground
  * (0.1 degree), true heading (511: not available), UTC second. */
-void ais_put_motion(struct bits *w, const struct vessel *v, int accuracy,
-                       int second);
+void at_put_motion(struct bits *w, const struct vessel *v, int accuracy,
+                   int second);
 
 /* Metres from the position's reference point to bow, stern, port and
  * starboard (types 5, 19 and 24 B). */
-void ais_put_dimensions(struct bits *w, const struct vessel *v);
+void at_put_dimensions(struct bits *w, const struct vessel *v);
 
 /* Types 1, 2, 3: the class A position report (M.1371 table 45). */
-void ais_msg_position(struct text *t, int type, const struct vessel *v,
-                         int second, const char *talker);
+void at_msg_position(struct text *t, int type, const struct vessel *v,
+                     int second, const char *talker);
 
 /* Type 5: static and voyage data, two fragments (table 49). */
-void ais_msg_static(struct text *t, const struct vessel *v);
+void at_msg_static(struct text *t, const struct vessel *v);
 
 /* NMEA ddmm.mmmm,N / dddmm.mmmm,E */
-void ais_fmt_lat(char *buf, size_t n, double lat);
+void at_fmt_lat(char *buf, size_t n, double lat);
 
-void ais_fmt_lon(char *buf, size_t n, double lon);
+void at_fmt_lon(char *buf, size_t n, double lon);
 
 /* $GPRMC, $GPGGA and $HEHDT for the receiver at second tod of the day. */
-void ais_gps(struct text *t, double tod, double lat, double lon,
-                double heading);
+void at_gps(struct text *t, double tod, double lat, double lon,
+            double heading);
 
 /* ====================================================================== */
 /* The independent calculation                                            */
@@ -102,23 +102,23 @@ void ais_gps(struct text *t, double tod, double lat, double lon,
 
 /* Great-circle distance (haversine) and initial true bearing on a sphere
  * of the mean earth radius. */
-void ais_great_circle(double lat1, double lon1, double lat2, double lon2,
-                         double *range, double *bearing);
+void at_great_circle(double lat1, double lon1, double lat2, double lon2,
+                     double *range, double *bearing);
 
 /* A point range metres from (lat, lon) on bearing b (sphere). */
-void ais_destination(double lat, double lon, double range, double b,
-                        double *lat2, double *lon2);
+void at_destination(double lat, double lon, double range, double b,
+                    double *lat2, double *lon2);
 
 /* ====================================================================== */
 /* Running irisrender                                                     */
 /* ====================================================================== */
 
-const char *ais_case_dir(const char *name);
+const char *at_case_dir(const char *name);
 
-const char *ais_write_log(const char *dir, const char *name,
-                             const struct text *t);
+const char *at_write_log(const char *dir, const char *name,
+                         const struct text *t);
 
-int ais_run(const char *args, char **out);
+int at_run(const char *args, char **out);
 
 struct listed {
     unsigned long mmsi;
@@ -127,16 +127,16 @@ struct listed {
 };
 
 /* The --list lines of out (the lines with four tabs). */
-int ais_parse_list(const char *out, struct listed *l, int max);
+int at_parse_list(const char *out, struct listed *l, int max);
 
-const struct listed *ais_find(const struct listed *l, int n,
-                                 unsigned long mmsi);
+const struct listed *at_find(const struct listed *l, int n,
+                             unsigned long mmsi);
 
-double ais_angle_diff(double a, double b);
+double at_angle_diff(double a, double b);
 
 /* Checks one vessel's --list line against the great circle from own. */
-void ais_check_placed(const struct listed *l, int n,
-                         const struct vessel *v, double lat0, double lon0);
+void at_check_placed(const struct listed *l, int n,
+                     const struct vessel *v, double lat0, double lon0);
 
 /* Own ship for most cases: off Hoek van Holland. */
 #define OWN_LAT 51.9800
@@ -146,6 +146,6 @@ void ais_check_placed(const struct listed *l, int n,
 /* The sentences are decoded by gpsdecode, a Debian package of its own
  * (make deps): without it the program prints one skip line for what and
  * runs no case.  Also ignores SIGPIPE (a renderer that ends early). */
-int ais_have_gpsdecode(const char *what);
+int at_have_gpsdecode(const char *what);
 
 #endif

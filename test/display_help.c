@@ -18,7 +18,7 @@
 #include "harness.h"
 #include "irisgl.h"
 
-int display_child_window(void)
+int dp_child_window(void)
 {
     short val;
     prefposition(WX, WX + WW - 1, WY, WY + WH - 1);
@@ -54,21 +54,21 @@ int display_child_window(void)
 
 /* ---- Xvfb ----------------------------------------------------------- */
 
-int display_have(const char *prog)
+int dp_have(const char *prog)
 {
     char cmd[256];
     snprintf(cmd, sizeof cmd, "command -v %s >/dev/null 2>&1", prog);
     return system(cmd) == 0;
 }
 
-void display_wait_ms(long ms)
+void dp_wait_ms(long ms)
 {
     struct timespec ts = { ms / 1000, (ms % 1000) * 1000000L };
     nanosleep(&ts, NULL);
 }
 
 /* Starts Xvfb on a free display; returns its pid and the display name. */
-pid_t display_start_xvfb(char *name, size_t size)
+pid_t dp_start_xvfb(char *name, size_t size)
 {
     int fd[2];
     char buf[32] = "";
@@ -112,13 +112,13 @@ pid_t display_start_xvfb(char *name, size_t size)
     return pid;
 }
 
-uint32_t display_be32(const unsigned char *p)
+uint32_t dp_be32(const unsigned char *p)
 {
     return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 |
            p[3];
 }
 
-int display_shift_of(uint32_t mask)
+int dp_shift_of(uint32_t mask)
 {
     int s = 0;
     while (mask && !(mask & 1)) {
@@ -130,23 +130,23 @@ int display_shift_of(uint32_t mask)
 
 /* Reads an xwd dump of the screen (ZPixmap, 3 or 4 bytes a pixel) as
  * 0xBBGGRR pixels, top row first; NULL if it is not one. */
-uint32_t *display_read_xwd(const char *path, int *w, int *h)
+uint32_t *dp_read_xwd(const char *path, int *w, int *h)
 {
     size_t len = 0;
     unsigned char *d = (unsigned char *)test_slurp(path, &len);
     uint32_t *px = NULL;
     if (d && len >= 100) {
-        uint32_t hsize = display_be32(d), bpl = display_be32(d + 48),
-                 bpp = display_be32(d + 44);
-        uint32_t rm = display_be32(d + 56), gm = display_be32(d + 60),
-                 bm = display_be32(d + 64);
-        uint32_t ncolors = display_be32(d + 76), order = display_be32(d + 28);
+        uint32_t hsize = dp_be32(d), bpl = dp_be32(d + 48),
+                 bpp = dp_be32(d + 44);
+        uint32_t rm = dp_be32(d + 56), gm = dp_be32(d + 60),
+                 bm = dp_be32(d + 64);
+        uint32_t ncolors = dp_be32(d + 76), order = dp_be32(d + 28);
         size_t off = hsize + (size_t)ncolors * 12;
         uint32_t bytes;                 /* per pixel, as stored */
-        *w = (int)display_be32(d + 16);
-        *h = (int)display_be32(d + 20);
+        *w = (int)dp_be32(d + 16);
+        *h = (int)dp_be32(d + 20);
         bytes = bpp / 8;
-        if (display_be32(d + 8) == 2 && (bpp == 24 || bpp == 32) && *w > 0 &&
+        if (dp_be32(d + 8) == 2 && (bpp == 24 || bpp == 32) && *w > 0 &&
             *h > 0 && (size_t)bpl >= (size_t)*w * bytes &&
             off + (size_t)bpl * (size_t)*h <= len &&
             (px = malloc((size_t)*w * (size_t)*h * sizeof *px))) {
@@ -158,9 +158,9 @@ uint32_t *display_read_xwd(const char *path, int *w, int *h)
                     for (uint32_t k = 0; k < bytes; k++)
                         v |= (uint32_t)p[order ? k : bytes - 1 - k]
                              << (8 * (bytes - 1 - k));
-                    uint32_t r = (v & rm) >> display_shift_of(rm);
-                    uint32_t g = (v & gm) >> display_shift_of(gm);
-                    uint32_t b = (v & bm) >> display_shift_of(bm);
+                    uint32_t r = (v & rm) >> dp_shift_of(rm);
+                    uint32_t g = (v & gm) >> dp_shift_of(gm);
+                    uint32_t b = (v & bm) >> dp_shift_of(bm);
                     px[(size_t)y * *w + x] = b << 16 | g << 8 | r;
                 }
         }
@@ -169,20 +169,20 @@ uint32_t *display_read_xwd(const char *path, int *w, int *h)
     return px;
 }
 
-int display_run(const char *cmd)
+int dp_run(const char *cmd)
 {
     int rc = system(cmd);
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 /* Reads one line from the child (up to 5 s). */
-int display_read_line(FILE *f, char *buf, int size)
+int dp_read_line(FILE *f, char *buf, int size)
 {
     for (int i = 0; i < 500; i++) {
         if (fgets(buf, size, f))
             return 1;
         clearerr(f);
-        display_wait_ms(10);
+        dp_wait_ms(10);
     }
     return 0;
 }
@@ -190,7 +190,7 @@ int display_read_line(FILE *f, char *buf, int size)
 /* Under AddressSanitizer: SDL's D-Bus library leaves an allocation at
  * exit (not libirisgl's), so the programs shown on the desktop run with
  * leak detection off, every other sanitizer check on. */
-void display_no_leak_check(void)
+void dp_no_leak_check(void)
 {
     const char *old = getenv("ASAN_OPTIONS");
     char opts[512];
@@ -199,11 +199,11 @@ void display_no_leak_check(void)
     setenv("ASAN_OPTIONS", opts, 1);
 }
 
-char display_dpy[32];
-pid_t display_xvfb = -1;
+char dp_dpy[32];
+pid_t dp_xvfb = -1;
 
 /* Why the Xvfb case cannot run here, or NULL (Xvfb then runs). */
-const char *display_xvfb_skip_reason(void)
+const char *dp_xvfb_skip_reason(void)
 {
     static char why[64];
     const char *need[] = { "Xvfb", "xdotool", "xwd" };
@@ -211,7 +211,7 @@ const char *display_xvfb_skip_reason(void)
     char *probe = NULL;
     int no_sdl;
     for (int i = 0; i < 3; i++)
-        if (!display_have(need[i])) {
+        if (!dp_have(need[i])) {
             snprintf(why, sizeof why, "%s is not installed", need[i]);
             return why;
         }
@@ -220,8 +220,8 @@ const char *display_xvfb_skip_reason(void)
     free(probe);
     if (no_sdl)
         return "libirisgl was built without SDL2";
-    display_xvfb = display_start_xvfb(display_dpy, sizeof display_dpy);
-    if (display_xvfb < 0)
+    dp_xvfb = dp_start_xvfb(dp_dpy, sizeof dp_dpy);
+    if (dp_xvfb < 0)
         return "Xvfb did not start";
     return NULL;
 }
@@ -229,8 +229,8 @@ const char *display_xvfb_skip_reason(void)
 /* Runs this program as the child `mode` on display `name`, shown live,
  * its frames going to `output` and (when err is not NULL) its stderr to
  * err; returns its pid and its stdout in *from. */
-pid_t display_spawn_shown(const char *mode, const char *name,
-                         const char *output, const char *err, FILE **from)
+pid_t dp_spawn_shown(const char *mode, const char *name,
+                     const char *output, const char *err, FILE **from)
 {
     int fd[2];
     pid_t prog;
@@ -243,7 +243,7 @@ pid_t display_spawn_shown(const char *mode, const char *name,
         setenv("IRISGL_DISPLAY", "window", 1);
         setenv("IRISGL_OUTPUT", output, 1);
         setenv("SDL_VIDEODRIVER", "x11", 1);
-        display_no_leak_check();
+        dp_no_leak_check();
         unsetenv("IRISGL_EVENTS");
         unsetenv("IRISGL_FRAMES");
         if (err && !freopen(err, "w", stderr))
@@ -261,11 +261,11 @@ pid_t display_spawn_shown(const char *mode, const char *name,
 }
 
 /* Waits up to ms for prog to end (killing it after); its status, or -1. */
-int display_wait_end(pid_t prog, long ms)
+int dp_wait_end(pid_t prog, long ms)
 {
     int status = 0;
     for (long i = 0; i < ms / 10 && waitpid(prog, &status, WNOHANG) == 0; i++)
-        display_wait_ms(10);
+        dp_wait_ms(10);
     if (waitpid(prog, &status, WNOHANG) == 0) {
         kill(prog, SIGKILL);
         waitpid(prog, &status, 0);
@@ -274,18 +274,18 @@ int display_wait_end(pid_t prog, long ms)
     return status;
 }
 
-void display_xvfb_end(void)
+void dp_xvfb_end(void)
 {
-    kill(display_xvfb, SIGTERM);
-    waitpid(display_xvfb, NULL, 0);
+    kill(dp_xvfb, SIGTERM);
+    waitpid(dp_xvfb, NULL, 0);
 }
 
 /* Starts Xvfb for the live cases.  When they cannot run here, prints
  * the skip line for what (the first case's name) and returns 0. */
-int display_xvfb_begin(const char *what)
+int dp_xvfb_begin(const char *what)
 {
     const char *why;
-    if ((why = display_xvfb_skip_reason())) {
+    if ((why = dp_xvfb_skip_reason())) {
         printf("ok - %s # SKIP %s\n", what, why);
         return 0;
     }
@@ -293,7 +293,7 @@ int display_xvfb_begin(const char *what)
         /* SDL2 and Mesa's llvmpipe, built without ThreadSanitizer, run
          * too slowly under it for the cases' timeouts. */
         printf("ok - %s # SKIP under ThreadSanitizer\n", what);
-        display_xvfb_end();
+        dp_xvfb_end();
         return 0;
     }
     return 1;

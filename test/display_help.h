@@ -17,55 +17,55 @@
 /* The window: 200x150 with its lower-left corner at screen (100, 200). */
 enum { WX = 100, WY = 200, WW = 200, WH = 150 };
 
-void display_wait_ms(long ms);
+void dp_wait_ms(long ms);
 
-int display_child_window(void);
+int dp_child_window(void);
 
 /* ---- Xvfb ----------------------------------------------------------- */
 
-int display_have(const char *prog);
+int dp_have(const char *prog);
 
 /* Starts Xvfb on a free display; returns its pid and the display name. */
-pid_t display_start_xvfb(char *name, size_t size);
+pid_t dp_start_xvfb(char *name, size_t size);
 
-uint32_t display_be32(const unsigned char *p);
+uint32_t dp_be32(const unsigned char *p);
 
-int display_shift_of(uint32_t mask);
+int dp_shift_of(uint32_t mask);
 
 /* Reads an xwd dump of the screen (ZPixmap, 3 or 4 bytes a pixel) as
  * 0xBBGGRR pixels, top row first; NULL if it is not one. */
-uint32_t *display_read_xwd(const char *path, int *w, int *h);
+uint32_t *dp_read_xwd(const char *path, int *w, int *h);
 
-int display_run(const char *cmd);
+int dp_run(const char *cmd);
 
 /* Reads one line from the child (up to 5 s). */
-int display_read_line(FILE *f, char *buf, int size);
+int dp_read_line(FILE *f, char *buf, int size);
 
 /* Under AddressSanitizer: SDL's D-Bus library leaves an allocation at
  * exit (not libirisgl's), so the programs shown on the desktop run with
  * leak detection off, every other sanitizer check on. */
-void display_no_leak_check(void);
+void dp_no_leak_check(void);
 
-extern char display_dpy[32];
+extern char dp_dpy[32];
 
-extern pid_t display_xvfb;
+extern pid_t dp_xvfb;
 
 /* Why the Xvfb case cannot run here, or NULL (Xvfb then runs). */
-const char *display_xvfb_skip_reason(void);
+const char *dp_xvfb_skip_reason(void);
 
 /* Runs this program as the child `mode` on display `name`, shown live,
  * its frames going to `output` and (when err is not NULL) its stderr to
  * err; returns its pid and its stdout in *from. */
-pid_t display_spawn_shown(const char *mode, const char *name,
-                         const char *output, const char *err, FILE **from);
+pid_t dp_spawn_shown(const char *mode, const char *name,
+                     const char *output, const char *err, FILE **from);
 
 /* Waits up to ms for prog to end (killing it after); its status, or -1. */
-int display_wait_end(pid_t prog, long ms);
+int dp_wait_end(pid_t prog, long ms);
 
-void display_xvfb_end(void);
+void dp_xvfb_end(void);
 
 /* Starts Xvfb for the live cases.  When they cannot run here, prints
  * the skip line for what (the first case's name) and returns 0. */
-int display_xvfb_begin(const char *what);
+int dp_xvfb_begin(const char *what);
 
 #endif

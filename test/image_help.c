@@ -26,24 +26,24 @@
 
 /* --- helpers -------------------------------------------------------- */
 
-static char image_base_dir[512];
+static char im_base_dir[512];
 
-void image_setup(void)
+void im_setup(void)
 {
     char cmd[700];
 
-    snprintf(image_base_dir, sizeof image_base_dir, "%s/test/image",
+    snprintf(im_base_dir, sizeof im_base_dir, "%s/test/image",
              test_env_or("BUILD", "build"));
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", image_base_dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", im_base_dir);
     test_capture(cmd, NULL);
 }
 
 /* A fresh, empty directory for one case: $BUILD/test/image/<name>. */
-const char *image_case_dir(const char *name)
+const char *im_case_dir(const char *name)
 {
     static char dir[600];
     char cmd[1400];
-    snprintf(dir, sizeof dir, "%s/%s", image_base_dir, name);
+    snprintf(dir, sizeof dir, "%s/%s", im_base_dir, name);
     snprintf(cmd, sizeof cmd, "chmod -R u+w '%s' 2>/dev/null; rm -rf '%s'",
              dir, dir);
     test_capture(cmd, NULL);
@@ -52,7 +52,7 @@ const char *image_case_dir(const char *name)
     return dir;
 }
 
-const char *image_join(const char *dir, const char *name)
+const char *im_join(const char *dir, const char *name)
 {
     static char buf[4][800];
     static int next;
@@ -63,7 +63,7 @@ const char *image_join(const char *dir, const char *name)
 
 /* A deterministic test pattern: every channel varies with x and y, so a
  * flip, a transpose or a channel swap all show.  Alpha is set too. */
-uint32_t *image_pattern(int w, int h, uint32_t seed)
+uint32_t *im_pattern(int w, int h, uint32_t seed)
 {
     uint32_t *p = malloc((size_t)w * (size_t)h * sizeof *p);
     for (int y = 0; y < h; y++)
@@ -77,7 +77,7 @@ uint32_t *image_pattern(int w, int h, uint32_t seed)
     return p;
 }
 
-float *image_depth_pattern(int w, int h)
+float *im_depth_pattern(int w, int h)
 {
     float *z = malloc((size_t)w * (size_t)h * sizeof *z);
     for (int y = 0; y < h; y++)
@@ -92,8 +92,8 @@ float *image_depth_pattern(int w, int h)
 }
 
 /* The PNG's IHDR fields, straight from the bytes. */
-int image_png_header(const char *path, unsigned *w, unsigned *h, int *depth,
-                      int *ctype)
+int im_png_header(const char *path, unsigned *w, unsigned *h, int *depth,
+                  int *ctype)
 {
     size_t len;
     unsigned char *b = (unsigned char *)test_slurp(path, &len);
@@ -113,7 +113,7 @@ int image_png_header(const char *path, unsigned *w, unsigned *h, int *depth,
 
 /* The PNG's first row as stored (the top of the picture), as 0xAABBGGRR:
  * independent of the harness's flip, to pin the orientation. */
-int image_png_top_row(const char *path, uint32_t *row, int w)
+int im_png_top_row(const char *path, uint32_t *row, int w)
 {
     png_image im;
     unsigned char *buf;
@@ -140,7 +140,7 @@ int image_png_top_row(const char *path, uint32_t *row, int w)
 /* The R channel of the EXR's line 0 (the top by the EXR spec), decoded
  * here rather than through test_read_exr so that the writer's and the
  * reader's flips cannot cancel out unnoticed. */
-int image_exr_top_red(const char *path, float *out, int w)
+int im_exr_top_red(const char *path, float *out, int w)
 {
     exr_context_t ctx = NULL;
     exr_chunk_info_t ci;
@@ -183,9 +183,9 @@ int image_exr_top_red(const char *path, float *out, int w)
 
 /* Writes, reads back with the harness and compares exactly (alpha forced
  * opaque for RGB files). */
-void image_png_roundtrip(const char *path, int w, int h, int has_alpha)
+void im_png_roundtrip(const char *path, int w, int h, int has_alpha)
 {
-    uint32_t *px = image_pattern(w, h, (uint32_t)w);
+    uint32_t *px = im_pattern(w, h, (uint32_t)w);
     struct igl_image img = {w, h, px, has_alpha, NULL};
     char err[256] = "";
     int rw = 0, rh = 0;
@@ -195,7 +195,7 @@ void image_png_roundtrip(const char *path, int w, int h, int has_alpha)
 
     CHECK(igl_image_write(path, &img, err, sizeof err) == 0,
           "write %s failed: %s", path, err);
-    CHECK(image_png_header(path, &hw, &hh, &depth, &ctype), "%s: no IHDR",
+    CHECK(im_png_header(path, &hw, &hh, &depth, &ctype), "%s: no IHDR",
           path);
     CHECK(hw == (unsigned)w && hh == (unsigned)h, "IHDR %ux%u, want %dx%d", hw,
           hh, w, h);
@@ -217,7 +217,7 @@ void image_png_roundtrip(const char *path, int w, int h, int has_alpha)
      * the framebuffer's top row, h - 1. */
     {
         uint32_t *top = malloc((size_t)w * sizeof *top);
-        int ok = image_png_top_row(path, top, w);
+        int ok = im_png_top_row(path, top, w);
         CHECK(ok, "cannot decode %s", path);
         for (int x = 0; ok && x < w; x++) {
             uint32_t want = px[(size_t)(h - 1) * w + x];
@@ -241,11 +241,11 @@ void image_png_roundtrip(const char *path, int w, int h, int has_alpha)
  * half quantisation of the sRGB decode of value/255 (scene-linear) and
  * equal to the nearest half, alpha (value/255),
  * Z bit-exact, orientation.  Returns the largest colour error seen. */
-double image_exr_roundtrip(const char *path, int w, int h, int has_alpha,
-                            int with_z)
+double im_exr_roundtrip(const char *path, int w, int h, int has_alpha,
+                        int with_z)
 {
-    uint32_t *px = image_pattern(w, h, 7);
-    float *z = with_z ? image_depth_pattern(w, h) : NULL;
+    uint32_t *px = im_pattern(w, h, 7);
+    float *z = with_z ? im_depth_pattern(w, h) : NULL;
     struct igl_image img = {w, h, px, has_alpha, z};
     struct test_exr back;
     char err[256] = "", want_ch[64];
@@ -308,7 +308,7 @@ double image_exr_roundtrip(const char *path, int w, int h, int has_alpha,
     }
     {
         float *top = malloc((size_t)w * sizeof *top);
-        int ok = image_exr_top_red(path, top, w);
+        int ok = im_exr_top_red(path, top, w);
         CHECK(ok, "cannot decode line 0 of %s", path);
         for (int x = 0; ok && x < w; x++) {
             unsigned v = px[(size_t)(h - 1) * w + x] & 0xff;

@@ -11,44 +11,44 @@
 #include <stdio.h>
 #include <string.h>
 
-const Matrix light_identity = {
+const Matrix lt_identity = {
     { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, 0, 1 }
 };
 
 /* The lmdef tables are global: every definition gets a fresh index. */
-short light_next_index[3] = { 1, 1, 1 };
+short lt_next_index[3] = { 1, 1, 1 };
 
-short light_define(short deftype, const float *props)
+short lt_define(short deftype, const float *props)
 {
     int t = deftype == DEFMATERIAL ? 0 : deftype == DEFLIGHT ? 1 : 2;
-    short k = light_next_index[t]++;
+    short k = lt_next_index[t]++;
     lmdef(deftype, k, 0, props);
     return k;
 }
 
-long light_lit_window(void)
+long lt_lit_window(void)
 {
     long gid = fx_open(32, 32, 0);
     mmode(MVIEWING);
     ortho(-4, 4, -4, 4, -10, 10);
-    loadmatrix(light_identity);
+    loadmatrix(lt_identity);
     return gid;
 }
 
-void light_bind(short mat, short lm, short light)
+void lt_bind(short mat, short lm, short light)
 {
     lmbind(MATERIAL, mat);
     lmbind(LMODEL, lm);
     lmbind(LIGHT0, light);
 }
 
-void light_nrm(double x, double y, double z)
+void lt_nrm(double x, double y, double z)
 {
     float n[3] = { (float)x, (float)y, (float)z };
     n3f(n);
 }
 
-void light_vtx(double x, double y, double z)
+void lt_vtx(double x, double y, double z)
 {
     float v[3] = { (float)x, (float)y, (float)z };
     v3f(v);
@@ -56,24 +56,24 @@ void light_vtx(double x, double y, double z)
 
 /* The vertices of the square -2..2 at depth z (pixels 8..23 at 4 pixels
  * a unit), counter-clockwise. */
-void light_square_vertices(double z)
+void lt_square_vertices(double z)
 {
-    light_vtx(-2, -2, z);
-    light_vtx(2, -2, z);
-    light_vtx(2, 2, z);
-    light_vtx(-2, 2, z);
+    lt_vtx(-2, -2, z);
+    lt_vtx(2, -2, z);
+    lt_vtx(2, 2, z);
+    lt_vtx(-2, 2, z);
 }
 
 /* That square in z = 0 with one normal given before its first vertex. */
-void light_square(double nx, double ny, double nz)
+void lt_square(double nx, double ny, double nz)
 {
-    light_nrm(nx, ny, nz);
+    lt_nrm(nx, ny, nz);
     bgnpolygon();
-    light_square_vertices(0);
+    lt_square_vertices(0);
     endpolygon();
 }
 
-unsigned light_centre(void)
+unsigned lt_centre(void)
 {
     return fx_pixel(16, 16);
 }

@@ -8,20 +8,20 @@
 
 #include "glfix.h"
 
-extern const Matrix light_identity;
+extern const Matrix lt_identity;
 
-extern short light_next_index[3];
+extern short lt_next_index[3];
 
-short light_define(short deftype, const float *props);
+short lt_define(short deftype, const float *props);
 
 #define MATERIAL_DEF(...) \
-    light_define(DEFMATERIAL, (const float[]){ __VA_ARGS__, LMNULL })
+    lt_define(DEFMATERIAL, (const float[]){ __VA_ARGS__, LMNULL })
 
 #define LIGHT_DEF(...) \
-    light_define(DEFLIGHT, (const float[]){ __VA_ARGS__, LMNULL })
+    lt_define(DEFLIGHT, (const float[]){ __VA_ARGS__, LMNULL })
 
 #define LMODEL_DEF(...) \
-    light_define(DEFLMODEL, (const float[]){ __VA_ARGS__, LMNULL })
+    lt_define(DEFLMODEL, (const float[]){ __VA_ARGS__, LMNULL })
 
 /* A material with nothing but what the case lists. */
 #define BARE_MATERIAL(...)                                                 \
@@ -30,21 +30,21 @@ short light_define(short deftype, const float *props);
 
 #define DARK_LMODEL() LMODEL_DEF(AMBIENT, 0, 0, 0)
 
-long light_lit_window(void);
+long lt_lit_window(void);
 
-void light_bind(short mat, short lm, short light);
+void lt_bind(short mat, short lm, short light);
 
-void light_nrm(double x, double y, double z);
+void lt_nrm(double x, double y, double z);
 
-void light_vtx(double x, double y, double z);
+void lt_vtx(double x, double y, double z);
 
 /* The vertices of the square -2..2 at depth z (pixels 8..23 at 4 pixels
  * a unit), counter-clockwise. */
-void light_square_vertices(double z);
+void lt_square_vertices(double z);
 
 /* That square in z = 0 with one normal given before its first vertex. */
-void light_square(double nx, double ny, double nz);
+void lt_square(double nx, double ny, double nz);
 
-unsigned light_centre(void);
+unsigned lt_centre(void);
 
 #endif

@@ -20,8 +20,8 @@
 #define PI 3.14159265358979323846
 
 /* Parses text in format f; returns 0 or -1 with the message in err. */
-int model_parse(enum fmt f, const char *text, irisgl_model **m,
-                 irisgl_matlib **lib, char *err, size_t errlen)
+int md_parse(enum fmt f, const char *text, irisgl_model **m,
+             irisgl_matlib **lib, char *err, size_t errlen)
 {
     FILE *fp = fmemopen((void *)text, strlen(text), "r");
     int rc;
@@ -42,12 +42,12 @@ int model_parse(enum fmt f, const char *text, irisgl_model **m,
 
 /* Reads a ship coordinate text and computes its normals; NULL (with a
  * failed check) on any error. */
-irisgl_model *model_ship(const char *text, double tol, double crease)
+irisgl_model *md_ship(const char *text, double tol, double crease)
 {
     char err[512];
     irisgl_model *m = NULL;
 
-    if (model_parse(SHIP, text, &m, NULL, err, sizeof err) < 0 ||
+    if (md_parse(SHIP, text, &m, NULL, err, sizeof err) < 0 ||
         irisgl_model_compute_normals(m, tol, crease, err, sizeof err) < 0) {
         test_fail(__FILE__, __LINE__, "unexpected error: %s", err);
         irisgl_model_free(m);
@@ -55,7 +55,7 @@ irisgl_model *model_ship(const char *text, double tol, double crease)
     }
     return m;
 }
-void model_add(struct text *t, const char *fmt, ...)
+void md_add(struct text *t, const char *fmt, ...)
 {
     va_list ap;
     int n;
@@ -73,18 +73,18 @@ void model_add(struct text *t, const char *fmt, ...)
     t->len += (size_t)n;
 }
 
-void model_add_poly(struct text *t, const char *kind, int n,
-                     const double (*v)[3])
+void md_add_poly(struct text *t, const char *kind, int n,
+                 const double (*v)[3])
 {
     int i;
 
-    model_add(t, "%s\n%d\n", kind, n);
+    md_add(t, "%s\n%d\n", kind, n);
     for (i = 0; i < n; i++)
-        model_add(t, "%.9g %.9g %.9g\n", v[i][0], v[i][1], v[i][2]);
+        md_add(t, "%.9g %.9g %.9g\n", v[i][0], v[i][1], v[i][2]);
 }
 
 /* Writes m as object data into a malloc'd string. */
-char *model_objdata_text(const irisgl_model *m)
+char *md_objdata_text(const irisgl_model *m)
 {
     char *buf = NULL, err[256];
     size_t len = 0;
@@ -97,9 +97,9 @@ char *model_objdata_text(const irisgl_model *m)
     return buf;
 }
 
-char *model_objmaker_text(const irisgl_model *m, const irisgl_matlib *lib,
-                           const irisgl_objmaker_options *o, char *err,
-                           size_t errlen)
+char *md_objmaker_text(const irisgl_model *m, const irisgl_matlib *lib,
+                       const irisgl_objmaker_options *o, char *err,
+                       size_t errlen)
 {
     char *buf = NULL;
     size_t len = 0;
@@ -120,7 +120,7 @@ char *model_objmaker_text(const irisgl_model *m, const irisgl_matlib *lib,
 /* --- surface normals ------------------------------------------------------ */
 
 /* A cube with faces wound both ways and an off-centre inside point. */
-const char model_cube_ship[] =
+const char md_cube_ship[] =
     "Inside-pt\n0.3 0.6 0.2\n"
     "snorm\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"        /* z=0, ccw from +z */
     "snorm\n4\n0 0 1\n0 1 1\n1 1 1\n1 0 1\n"        /* z=1, cw from +z */
@@ -131,37 +131,37 @@ const char model_cube_ship[] =
 
 /* A 12-sided cylinder: sides (vnorm), top and bottom caps (vnorm), with
  * an Area line before each group when split. */
-char *model_cylinder(int split)
+char *md_cylinder(int split)
 {
     struct text t = {0};
     double top[CYL_N][3], bot[CYL_N][3];
     int i;
 
-    model_add(&t, "# cylinder\nInside-pt\n0 2 0\n");
+    md_add(&t, "# cylinder\nInside-pt\n0 2 0\n");
     if (split)
-        model_add(&t, "Area\n");
+        md_add(&t, "Area\n");
     for (i = 0; i < CYL_N; i++) {
         double a = 2 * PI * i / CYL_N, b = 2 * PI * (i + 1) / CYL_N;
         double q[4][3] = {{CYL_R * cos(a), 0, CYL_R * sin(a)},
                           {CYL_R * cos(b), 0, CYL_R * sin(b)},
                           {CYL_R * cos(b), CYL_H, CYL_R * sin(b)},
                           {CYL_R * cos(a), CYL_H, CYL_R * sin(a)}};
-        model_add_poly(&t, "vnorm", 4, q);
+        md_add_poly(&t, "vnorm", 4, q);
         top[i][0] = bot[CYL_N - 1 - i][0] = CYL_R * cos(a);
         top[i][1] = CYL_H;
         bot[CYL_N - 1 - i][1] = 0;
         top[i][2] = bot[CYL_N - 1 - i][2] = CYL_R * sin(a);
     }
     if (split)
-        model_add(&t, "Area\n");
-    model_add_poly(&t, "vnorm", CYL_N, top);
+        md_add(&t, "Area\n");
+    md_add_poly(&t, "vnorm", CYL_N, top);
     if (split)
-        model_add(&t, "Area\n");
-    model_add_poly(&t, "vnorm", CYL_N, bot);
+        md_add(&t, "Area\n");
+    md_add_poly(&t, "vnorm", CYL_N, bot);
     return t.s;
 }
 
-const char model_sample_lib[] =
+const char md_sample_lib[] =
     "# sample\nmaterial haze_grey\n  emission 0 0 0\n  ambient 0.1 0.1 0.1\n"
     "  diffuse 0.4 0.4 0.4\n  specular 0.1 0.1 0.1\n  shininess 8\nend\n"
     "material Glass   # see-through\n  emission 0 0 0\n"

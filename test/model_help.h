@@ -15,12 +15,12 @@
 enum fmt { SHIP, OBJ, MATS };
 
 /* Parses text in format f; returns 0 or -1 with the message in err. */
-int model_parse(enum fmt f, const char *text, irisgl_model **m,
-                 irisgl_matlib **lib, char *err, size_t errlen);
+int md_parse(enum fmt f, const char *text, irisgl_model **m,
+             irisgl_matlib **lib, char *err, size_t errlen);
 
 /* Reads a ship coordinate text and computes its normals; NULL (with a
  * failed check) on any error. */
-irisgl_model *model_ship(const char *text, double tol, double crease);
+irisgl_model *md_ship(const char *text, double tol, double crease);
 
 /* A growing string for building model texts. */
 struct text {
@@ -28,20 +28,20 @@ struct text {
     size_t len, cap;
 };
 
-void model_add(struct text *t, const char *fmt, ...)
+void md_add(struct text *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-void model_add_poly(struct text *t, const char *kind, int n,
-                     const double (*v)[3]);
+void md_add_poly(struct text *t, const char *kind, int n,
+                 const double (*v)[3]);
 
 /* Writes m as object data into a malloc'd string. */
-char *model_objdata_text(const irisgl_model *m);
+char *md_objdata_text(const irisgl_model *m);
 
-char *model_objmaker_text(const irisgl_model *m, const irisgl_matlib *lib,
-                           const irisgl_objmaker_options *o, char *err,
-                           size_t errlen);
+char *md_objmaker_text(const irisgl_model *m, const irisgl_matlib *lib,
+                       const irisgl_objmaker_options *o, char *err,
+                       size_t errlen);
 
-extern const char model_cube_ship[];
+extern const char md_cube_ship[];
 
 /* --- vertex normals --------------------------------------------------------- */
 
@@ -53,8 +53,8 @@ extern const char model_cube_ship[];
 
 /* A 12-sided cylinder: sides (vnorm), top and bottom caps (vnorm), with
  * an Area line before each group when split. */
-char *model_cylinder(int split);
+char *md_cylinder(int split);
 
-extern const char model_sample_lib[];
+extern const char md_sample_lib[];
 
 #endif

@@ -15,22 +15,22 @@
 
 /* ---- helpers ------------------------------------------------------------ */
 
-void raster_vtx(double x, double y)
+void rt_vtx(double x, double y)
 {
     float v[2] = { (float)x, (float)y };
     v2f(v);
 }
 
 /* A bgnpolygon in user coordinates (xy pairs). */
-void raster_polygon_user(const double *xy, int n)
+void rt_polygon_user(const double *xy, int n)
 {
     bgnpolygon();
     for (int i = 0; i < n; i++)
-        raster_vtx(xy[2 * i], xy[2 * i + 1]);
+        rt_vtx(xy[2 * i], xy[2 * i + 1]);
     endpolygon();
 }
 
-void raster_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y)
+void rt_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y)
 {
     for (int i = 0; i < n; i++) {
         X[i] = fx_user_fixed(xy[2 * i]);
@@ -39,7 +39,7 @@ void raster_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y)
 }
 
 /* Is exactly the rectangle x0..x1, y0..y1 (inclusive) drawn once? */
-long raster_only_rect(int x0, int x1, int y0, int y1, const char *what)
+long rt_only_rect(int x0, int x1, int y0, int y1, const char *what)
 {
     int w, h;
     long bad = 0;
@@ -58,7 +58,7 @@ long raster_only_rect(int x0, int x1, int y0, int y1, const char *what)
     return bad;
 }
 
-unsigned raster_pixel(int x, int y)
+unsigned rt_pixel(int x, int y)
 {
     int w, h;
     fx_size(&w, &h);

@@ -13,16 +13,16 @@
 
 /* ---- helpers ------------------------------------------------------------ */
 
-void raster_vtx(double x, double y);
+void rt_vtx(double x, double y);
 
 /* A bgnpolygon in user coordinates (xy pairs). */
-void raster_polygon_user(const double *xy, int n);
+void rt_polygon_user(const double *xy, int n);
 
-void raster_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y);
+void rt_user_to_fixed(const double *xy, int n, int32_t *X, int32_t *Y);
 
 /* Is exactly the rectangle x0..x1, y0..y1 (inclusive) drawn once? */
-long raster_only_rect(int x0, int x1, int y0, int y1, const char *what);
+long rt_only_rect(int x0, int x1, int y0, int y1, const char *what);
 
-unsigned raster_pixel(int x, int y);
+unsigned rt_pixel(int x, int y);
 
 #endif

@@ -17,21 +17,21 @@
 /* Helpers                                                               */
 /* ==================================================================== */
 
-const char *scene_test_build_dir(void)
+const char *rs_build_dir(void)
 {
     const char *b = getenv("BUILD");
     return b && *b ? b : "build";
 }
 
-const char *scene_test_ships_dir(void)
+const char *rs_ships_dir(void)
 {
     static char dir[512];
-    snprintf(dir, sizeof dir, "%s/ships", scene_test_build_dir());
+    snprintf(dir, sizeof dir, "%s/ships", rs_build_dir());
     return dir;
 }
 
 /* Parses text as a scene named "t.scene"; NULL with the message in err. */
-struct scene *scene_test_parse(const char *text, char *err, size_t errlen)
+struct scene *rs_parse(const char *text, char *err, size_t errlen)
 {
     static char newline[] = "\n";
     struct scene *s = NULL;
@@ -51,37 +51,37 @@ struct scene *scene_test_parse(const char *text, char *err, size_t errlen)
 }
 
 /* A scene the case expects to be good, with the build's ships. */
-struct scene *scene_test_good(const char *text)
+struct scene *rs_good(const char *text)
 {
     char err[1024];
-    struct scene *s = scene_test_parse(text, err, sizeof err);
+    struct scene *s = rs_parse(text, err, sizeof err);
 
     if (!s) {
         test_fail(__FILE__, __LINE__, "scene rejected: %s", err);
         return NULL;
     }
-    scene_add_model_dir(s, scene_test_ships_dir());
+    scene_add_model_dir(s, rs_ships_dir());
     return s;
 }
 
-unsigned scene_test_rgb(unsigned p)
+unsigned rs_rgb(unsigned p)
 {
     return p & 0xffffffu;
 }
 
-unsigned scene_test_pixel(const struct frame *f, int x, int y)
+unsigned rs_pixel(const struct frame *f, int x, int y)
 {
-    return scene_test_rgb(f->px[(size_t)y * (size_t)f->w + (size_t)x]);
+    return rs_rgb(f->px[(size_t)y * (size_t)f->w + (size_t)x]);
 }
 
-unsigned scene_test_pack(const float c[3])
+unsigned rs_pack(const float c[3])
 {
     return (unsigned)lround(c[0] * 255.0) |
            (unsigned)lround(c[1] * 255.0) << 8 |
            (unsigned)lround(c[2] * 255.0) << 16;
 }
 
-int scene_test_channel_diff(unsigned a, unsigned b)
+int rs_channel_diff(unsigned a, unsigned b)
 {
     int d = 0, k;
 
@@ -95,7 +95,7 @@ int scene_test_channel_diff(unsigned a, unsigned b)
 
 /* Opens the scene's window, sets up its models, draws time t and keeps a
  * copy of the visible frame.  0, or -1 after reporting. */
-int scene_test_render(struct scene *s, double t, struct frame *f)
+int rs_render(struct scene *s, double t, struct frame *f)
 {
     char err[1024];
     irisgl_framebuffer fb;
@@ -126,27 +126,27 @@ int scene_test_render(struct scene *s, double t, struct frame *f)
 }
 
 /* Parses text and renders it at time t. */
-int scene_test_render_text(const char *text, double t, struct frame *f)
+int rs_render_text(const char *text, double t, struct frame *f)
 {
-    struct scene *s = scene_test_good(text);
+    struct scene *s = rs_good(text);
     int rc;
 
     if (!s)
         return -1;
-    rc = scene_test_render(s, t, f);
+    rc = rs_render(s, t, f);
     scene_free(s);
     return rc;
 }
 
 /* The compass: north -z, east +x, up +y. */
-void scene_test_compass(double bearing, double elev, double out[3])
+void rs_compass(double bearing, double elev, double out[3])
 {
     out[0] = sin(bearing * DEG) * cos(elev * DEG);
     out[1] = sin(elev * DEG);
     out[2] = -cos(bearing * DEG) * cos(elev * DEG);
 }
 
-struct cam scene_test_make_cam(const double eye[3], const double target[3],
+struct cam rs_make_cam(const double eye[3], const double target[3],
                            const double up[3], double fov, int w, int h)
 {
     struct cam c;
@@ -169,8 +169,8 @@ struct cam scene_test_make_cam(const double eye[3], const double target[3],
 
 /* World point to window coordinates (pixel edges 0..w, y up); -1 if it
  * is behind the eye. */
-int scene_test_project(const struct cam *c, const double p[3], double *x,
-                   double *y)
+int rs_project(const struct cam *c, const double p[3], double *x,
+               double *y)
 {
     double d[3] = {p[0] - c->eye[0], p[1] - c->eye[1], p[2] - c->eye[2]};
     double ze = igl_dot3(d, c->f);
@@ -184,13 +184,13 @@ int scene_test_project(const struct cam *c, const double p[3], double *x,
 
 /* A model point (bow +x, up +y, starboard +z) of a ship at (x, z) with a
  * compass heading, in world coordinates. */
-void scene_test_ship_point(double x, double z, double heading,
-                       const double local[3], double out[3])
+void rs_ship_point(double x, double z, double heading,
+                   const double local[3], double out[3])
 {
     double bow[3], stbd[3];
 
-    scene_test_compass(heading, 0, bow);
-    scene_test_compass(heading + 90, 0, stbd);
+    rs_compass(heading, 0, bow);
+    rs_compass(heading + 90, 0, stbd);
     out[0] = x + local[0] * bow[0] + local[2] * stbd[0];
     out[1] = local[1];
     out[2] = z + local[0] * bow[2] + local[2] * stbd[2];
@@ -198,7 +198,7 @@ void scene_test_ship_point(double x, double z, double heading,
 
 /* The window rectangle holding a ship's bounding box, the part under
  * ymin cut off (ymin -1e9: the whole box). */
-struct rect scene_test_ship_rect(const struct cam *c, const struct scene_model *m,
+struct rect rs_ship_rect(const struct cam *c, const struct scene_model *m,
                              double x, double z, double heading, double ymin)
 {
     struct rect r = {1e9, 1e9, -1e9, -1e9};
@@ -211,8 +211,8 @@ struct rect scene_test_ship_rect(const struct cam *c, const struct scene_model *
         local[2] = i & 4 ? m->hi[2] : m->lo[2];
         if (local[1] < ymin)
             local[1] = ymin;
-        scene_test_ship_point(x, z, heading, local, world);
-        if (scene_test_project(c, world, &px, &py) < 0)
+        rs_ship_point(x, z, heading, local, world);
+        if (rs_project(c, world, &px, &py) < 0)
             continue;
         r.x0 = px < r.x0 ? px : r.x0;
         r.x1 = px > r.x1 ? px : r.x1;
@@ -222,22 +222,22 @@ struct rect scene_test_ship_rect(const struct cam *c, const struct scene_model *
     return r;
 }
 
-int scene_test_in_rect(const struct rect *r, int x, int y, double grow)
+int rs_in_rect(const struct rect *r, int x, int y, double grow)
 {
     double cx = x + 0.5, cy = y + 0.5;
     return cx >= r->x0 - grow && cx <= r->x1 + grow && cy >= r->y0 - grow &&
            cy <= r->y1 + grow;
 }
 
-const char *scene_test_write_file(const char *name, const char *text)
+const char *rs_write_file(const char *name, const char *text)
 {
     static char path[512];
     char cmd[600];
     FILE *fp;
 
-    snprintf(cmd, sizeof cmd, "mkdir -p %s/test/render", scene_test_build_dir());
+    snprintf(cmd, sizeof cmd, "mkdir -p %s/test/render", rs_build_dir());
     test_capture(cmd, NULL);
-    snprintf(path, sizeof path, "%s/test/render/%s", scene_test_build_dir(), name);
+    snprintf(path, sizeof path, "%s/test/render/%s", rs_build_dir(), name);
     fp = fopen(path, "w");
     if (!fp)
         return path;
@@ -247,7 +247,7 @@ const char *scene_test_write_file(const char *name, const char *text)
 }
 
 /* A 40 x 10 x 20 m white box in ship coordinates (no bottom). */
-const char scene_test_box_ship[] =
+const char rs_box_ship[] =
     "Inside-pt\n0 5 0\nMaterial\nwhite\n"
     "snorm\n4\n-20 0 10\n20 0 10\n20 10 10\n-20 10 10\n"
     "snorm\n4\n-20 0 -10\n-20 10 -10\n20 10 -10\n20 0 -10\n"

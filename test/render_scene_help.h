@@ -22,35 +22,35 @@
 /* Helpers                                                               */
 /* ==================================================================== */
 
-const char *scene_test_build_dir(void);
+const char *rs_build_dir(void);
 
-const char *scene_test_ships_dir(void);
+const char *rs_ships_dir(void);
 
 /* Parses text as a scene named "t.scene"; NULL with the message in err. */
-struct scene *scene_test_parse(const char *text, char *err, size_t errlen);
+struct scene *rs_parse(const char *text, char *err, size_t errlen);
 
 /* A scene the case expects to be good, with the build's ships. */
-struct scene *scene_test_good(const char *text);
+struct scene *rs_good(const char *text);
 
 struct frame {
     int w, h;
     unsigned *px;               /* 0xAABBGGRR, row 0 at the bottom */
 };
 
-unsigned scene_test_rgb(unsigned p);
+unsigned rs_rgb(unsigned p);
 
-unsigned scene_test_pixel(const struct frame *f, int x, int y);
+unsigned rs_pixel(const struct frame *f, int x, int y);
 
-unsigned scene_test_pack(const float c[3]);
+unsigned rs_pack(const float c[3]);
 
-int scene_test_channel_diff(unsigned a, unsigned b);
+int rs_channel_diff(unsigned a, unsigned b);
 
 /* Opens the scene's window, sets up its models, draws time t and keeps a
  * copy of the visible frame.  0, or -1 after reporting. */
-int scene_test_render(struct scene *s, double t, struct frame *f);
+int rs_render(struct scene *s, double t, struct frame *f);
 
 /* Parses text and renders it at time t. */
-int scene_test_render_text(const char *text, double t, struct frame *f);
+int rs_render_text(const char *text, double t, struct frame *f);
 
 /* --- the test's own camera model (docs/scene-format.md) -------------- */
 
@@ -61,20 +61,20 @@ struct cam {
 };
 
 /* The compass: north -z, east +x, up +y. */
-void scene_test_compass(double bearing, double elev, double out[3]);
+void rs_compass(double bearing, double elev, double out[3]);
 
-struct cam scene_test_make_cam(const double eye[3], const double target[3],
+struct cam rs_make_cam(const double eye[3], const double target[3],
                            const double up[3], double fov, int w, int h);
 
 /* World point to window coordinates (pixel edges 0..w, y up); -1 if it
  * is behind the eye. */
-int scene_test_project(const struct cam *c, const double p[3], double *x,
-                   double *y);
+int rs_project(const struct cam *c, const double p[3], double *x,
+               double *y);
 
 /* A model point (bow +x, up +y, starboard +z) of a ship at (x, z) with a
  * compass heading, in world coordinates. */
-void scene_test_ship_point(double x, double z, double heading,
-                       const double local[3], double out[3]);
+void rs_ship_point(double x, double z, double heading,
+                   const double local[3], double out[3]);
 
 struct rect {
     double x0, y0, x1, y1;
@@ -82,13 +82,13 @@ struct rect {
 
 /* The window rectangle holding a ship's bounding box, the part under
  * ymin cut off (ymin -1e9: the whole box). */
-struct rect scene_test_ship_rect(const struct cam *c, const struct scene_model *m,
+struct rect rs_ship_rect(const struct cam *c, const struct scene_model *m,
                              double x, double z, double heading, double ymin);
 
-int scene_test_in_rect(const struct rect *r, int x, int y, double grow);
+int rs_in_rect(const struct rect *r, int x, int y, double grow);
 
-const char *scene_test_write_file(const char *name, const char *text);
+const char *rs_write_file(const char *name, const char *text);
 
-extern const char scene_test_box_ship[];
+extern const char rs_box_ship[];
 
 #endif

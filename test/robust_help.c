@@ -16,22 +16,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-void robust_vtx4(double x, double y, double z, double w)
+void rb_vtx4(double x, double y, double z, double w)
 {
     float v[4] = { (float)x, (float)y, (float)z, (float)w };
     v4f(v);
 }
 
-void robust_blank(void)
+void rb_blank(void)
 {
     cpack(0);
     clear();
     zclear();
     cpack(0xffffffff);
 }
-int robust_any_child_failed;
+int rb_any_child_failed;
 
-void robust_run_in_child(const char *name, test_fn fn)
+void rb_run_in_child(const char *name, test_fn fn)
 {
     int status = 0;
     pid_t pid;
@@ -45,12 +45,12 @@ void robust_run_in_child(const char *name, test_fn fn)
     }
     if (pid < 0 || waitpid(pid, &status, 0) != pid) {
         printf("not ok - %s (could not run a child process)\n", name);
-        robust_any_child_failed = 1;
+        rb_any_child_failed = 1;
         return;
     }
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
         return;
-    robust_any_child_failed = 1;
+    rb_any_child_failed = 1;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 10)
         return;
     if (WIFSIGNALED(status))

@@ -9,9 +9,9 @@
 #include "glfix.h"
 #include "harness.h"
 
-void robust_vtx4(double x, double y, double z, double w);
+void rb_vtx4(double x, double y, double z, double w);
 
-void robust_blank(void);
+void rb_blank(void);
 
 /* Every case runs in a child process with a watchdog, so a case that
  * crashes or never returns (a hang is a failure too) is reported as
@@ -19,10 +19,10 @@ void robust_blank(void);
  * line; exit status 0 = passed, 10 = failed. */
 enum { WATCHDOG_SECONDS = 10 };
 
-extern int robust_any_child_failed;
+extern int rb_any_child_failed;
 
-void robust_run_in_child(const char *name, test_fn fn);
+void rb_run_in_child(const char *name, test_fn fn);
 
-#define CHILD_RUN(fn) robust_run_in_child(#fn, fn)
+#define CHILD_RUN(fn) rb_run_in_child(#fn, fn)
 
 #endif

@@ -69,23 +69,23 @@ static void replay_and_fade(void)
     struct vessel early = {244000802UL, "EARLY", 70, 0, 0, 0, 0, 0, 0, 0, 0,
                            0};
     struct text t = {0};
-    const char *dir = ais_case_dir("replay"), *log;
+    const char *dir = at_case_dir("replay"), *log;
     char args[1400], png[800], *out = NULL;
     int rc, n0, n1, n_end;
 
-    ais_destination(OWN_LAT, OWN_LON, 1500, 0, &late.lat, &late.lon);
-    ais_destination(OWN_LAT, OWN_LON, 1500, 10, &early.lat, &early.lon);
-    ais_gps(&t, 43200, OWN_LAT, OWN_LON, 0);
-    ais_msg_position(&t, 1, &early, 10, "AIVDM");
-    ais_gps(&t, 43260, OWN_LAT, OWN_LON, 0);
-    ais_gps(&t, 43290, OWN_LAT, OWN_LON, 0);
-    ais_msg_position(&t, 1, &late, 30, "AIVDM");
-    ais_gps(&t, 43320, OWN_LAT, OWN_LON, 0);
-    log = ais_write_log(dir, "replay.nmea", &t);
+    at_destination(OWN_LAT, OWN_LON, 1500, 0, &late.lat, &late.lon);
+    at_destination(OWN_LAT, OWN_LON, 1500, 10, &early.lat, &early.lon);
+    at_gps(&t, 43200, OWN_LAT, OWN_LON, 0);
+    at_msg_position(&t, 1, &early, 10, "AIVDM");
+    at_gps(&t, 43260, OWN_LAT, OWN_LON, 0);
+    at_gps(&t, 43290, OWN_LAT, OWN_LON, 0);
+    at_msg_position(&t, 1, &late, 30, "AIVDM");
+    at_gps(&t, 43320, OWN_LAT, OWN_LON, 0);
+    log = at_write_log(dir, "replay.nmea", &t);
     snprintf(png, sizeof png, "%s/f_%%d.png", dir);
     snprintf(args, sizeof args, "--ais %s -s 320x240 -n 2 --fps 1 "
              "--speed 60 -o %s", log, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %s", rc, out);
     free(out);
     snprintf(png, sizeof png, "%s/f_0.png", dir);
@@ -94,7 +94,7 @@ static void replay_and_fade(void)
     n1 = label_pixels(png);
     snprintf(png, sizeof png, "%s/end.png", dir);
     snprintf(args, sizeof args, "--ais %s -s 320x240 -o %s", log, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %s", rc, out);
     free(out);
     n_end = label_pixels(png);
@@ -106,7 +106,7 @@ static void replay_and_fade(void)
 
     snprintf(args, sizeof args, "--ais %s -s 320x240 --fade 60 --list "
              "-o %s", log, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0 && strstr(out, "244000801\t") &&
           strstr(out, "244000802\t"), "--fade: both listed: %s", out);
     free(out);
@@ -136,49 +136,49 @@ static void bad_input(void)
     const char *log;
     int n, rc;
 
-    ais_destination(OWN_LAT, OWN_LON, 2000, 45, &good.lat, &good.lon);
-    ais_destination(OWN_LAT, OWN_LON, 2500, 45, &huge.lat, &huge.lon);
-    ais_destination(OWN_LAT, OWN_LON, 2600, 45, &wide.lat, &wide.lon);
-    ais_msg_position(&t, 1, &good, 1, "AIVDM");
+    at_destination(OWN_LAT, OWN_LON, 2000, 45, &good.lat, &good.lon);
+    at_destination(OWN_LAT, OWN_LON, 2500, 45, &huge.lat, &huge.lon);
+    at_destination(OWN_LAT, OWN_LON, 2600, 45, &wide.lat, &wide.lon);
+    at_msg_position(&t, 1, &good, 1, "AIVDM");
     /* a bad checksum: a good sentence with its checksum changed */
-    ais_msg_position(&f, 1, &good, 2, "AIVDM");
+    at_msg_position(&f, 1, &good, 2, "AIVDM");
     p = strchr(f.s, '*');
     p[2] = p[2] == '0' ? '1' : '0';
-    ais_addf(&t, "%s", f.s);
+    at_addf(&t, "%s", f.s);
     /* truncated: the first fragment of a type 5 alone */
     f.n = 0;
-    ais_msg_static(&f, &huge);
+    at_msg_static(&f, &huge);
     *strchr(f.s, '\n') = '\0';
-    ais_addf(&t, "%s\n", f.s);
+    at_addf(&t, "%s\n", f.s);
     /* out of order: its two fragments the wrong way round */
     f.n = 0;
-    ais_msg_static(&f, &huge);
+    at_msg_static(&f, &huge);
     p = strchr(f.s, '\n') + 1;
-    ais_addf(&t, "%s", p);
+    at_addf(&t, "%s", p);
     *p = '\0';
-    ais_addf(&t, "%s", f.s);
+    at_addf(&t, "%s", f.s);
     /* an unknown type (4, a base station), position not available,
      * absurd dimensions (1022 m long; wider than long) */
-    ais_put(&w, 4, 6);
-    ais_put(&w, 0, 2);
-    ais_put(&w, 2440005, 30);
+    at_put(&w, 4, 6);
+    at_put(&w, 0, 2);
+    at_put(&w, 2440005, 30);
     for (n = 0; n < 5; n++)             /* the rest of its 168 bits */
-        ais_put(&w, 0, 26);
-    ais_emit(&t, &w, "AIVDM");
-    ais_msg_position(&t, 1, &nopos, 3, "AIVDM");
-    ais_msg_position(&t, 1, &huge, 3, "AIVDM");
-    ais_msg_static(&t, &huge);
-    ais_msg_position(&t, 1, &wide, 3, "AIVDM");
-    ais_msg_static(&t, &wide);
+        at_put(&w, 0, 26);
+    at_emit(&t, &w, "AIVDM");
+    at_msg_position(&t, 1, &nopos, 3, "AIVDM");
+    at_msg_position(&t, 1, &huge, 3, "AIVDM");
+    at_msg_static(&t, &huge);
+    at_msg_position(&t, 1, &wide, 3, "AIVDM");
+    at_msg_static(&t, &wide);
     /* junk */
-    ais_addf(&t, "hello world\n!AIVDM,1,1,,A,1,0\n$GPRMC,,*\n\n");
-    log = ais_write_log(ais_case_dir("bad"), "bad.nmea", &t);
+    at_addf(&t, "hello world\n!AIVDM,1,1,,A,1,0\n$GPRMC,,*\n\n");
+    log = at_write_log(at_case_dir("bad"), "bad.nmea", &t);
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f --list", log,
              OWN_LAT, OWN_LON);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %s", rc, out);
-    n = ais_parse_list(out, l, 8);
-    CHECK(n == 3 && ais_find(l, n, good.mmsi) && !ais_find(l, n, nopos.mmsi),
+    n = at_parse_list(out, l, 8);
+    CHECK(n == 3 && at_find(l, n, good.mmsi) && !at_find(l, n, nopos.mmsi),
           "%d listed (good, huge, wide): %s", n, out);
     CHECK(strstr(out, "1 bad checksums"), "checksum not counted: %s", out);
     /* the lone first fragment (1), and the reversed pair: its second
@@ -208,7 +208,7 @@ static void garbage(void)
 {
     struct text t = {0};
     char args[1400], *out = NULL, png[800], body[200];
-    const char *dir = ais_case_dir("garbage"), *log;
+    const char *dir = at_case_dir("garbage"), *log;
     unsigned long long r = 88172645463325252ULL;
     int i, k, rc;
 
@@ -219,9 +219,9 @@ static void garbage(void)
         if (i % 3 == 0) {               /* a line of random bytes */
             for (k = 0; k < (int)(r % 90); k++) {
                 unsigned char c = (unsigned char)(r >> (k % 56));
-                ais_addf(&t, "%c", c == '\n' || c == 0 ? '!' : c);
+                at_addf(&t, "%c", c == '\n' || c == 0 ? '!' : c);
             }
-            ais_addf(&t, "\n");
+            at_addf(&t, "\n");
         } else {                        /* a well-formed random sentence */
             char pay[100];
             int len = 1 + (int)(r % 80), parts = 1 + (int)((r >> 20) % 3);
@@ -234,14 +234,14 @@ static void garbage(void)
             snprintf(body, sizeof body, "AIVDM,%d,%d,%d,A,%s,%d", parts,
                      1 + (int)((r >> 30) % (unsigned)parts),
                      (int)((r >> 40) % 10), pay, (int)((r >> 50) % 6));
-            ais_sentence(&t, '!', body);
+            at_sentence(&t, '!', body);
         }
     }
-    log = ais_write_log(dir, "garbage.nmea", &t);
+    log = at_write_log(dir, "garbage.nmea", &t);
     snprintf(png, sizeof png, "%s/g.png", dir);
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f -s 160x120 "
              "--view both --list -o %s", log, OWN_LAT, OWN_LON, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %.2000s", rc, out);
     CHECK(test_count_lines(out, "warning") == 1, "one summary: %.2000s", out);
     free(out);
@@ -251,16 +251,16 @@ static void garbage(void)
 static void bad_source(void)
 {
     char *out = NULL;
-    int rc = ais_run("--ais /nonexistent/feed.nmea --own-at 0,0 --list", &out);
+    int rc = at_run("--ais /nonexistent/feed.nmea --own-at 0,0 --list", &out);
 
     CHECK(rc == 1 && strstr(out, "cannot open"),
           "missing file: status %d: %s", rc, out);
     free(out);
-    rc = ais_run("--ais udp:notaport --list -n 1", &out);
+    rc = at_run("--ais udp:notaport --list -n 1", &out);
     CHECK(rc == 1 && strstr(out, "bad UDP source"),
           "bad port: status %d: %s", rc, out);
     free(out);
-    rc = ais_run("--ais - --own-at 95,0 --list", &out);
+    rc = at_run("--ais - --own-at 95,0 --list", &out);
     CHECK(rc == 2, "--own-at latitude 95: status %d: %s", rc, out);
     free(out);
     {   /* no decoder: a clear error naming it and its package, no list */
@@ -268,8 +268,8 @@ static void bad_source(void)
         struct vessel v = {244000901UL, "", 70, 0, 0, 0, 0, 52, 4, 0, 0, 0};
         char cmd[1400];
         const char *log;
-        ais_msg_position(&t, 1, &v, 5, "AIVDM");
-        log = ais_write_log(ais_case_dir("nodecoder"), "one.nmea", &t);
+        at_msg_position(&t, 1, &v, 5, "AIVDM");
+        log = at_write_log(at_case_dir("nodecoder"), "one.nmea", &t);
         snprintf(cmd, sizeof cmd, "IRISRENDER_GPSDECODE=/nonexistent/"
                  "gpsdecode %s/irisrender --ais %s --own-at 52,4 --list",
                  test_env_or("BINDIR", "bin"), log);
@@ -301,9 +301,9 @@ static void udp_feed(void)
     double start;
     struct timespec ts = {0, 100000000L};
 
-    ais_destination(OWN_LAT, OWN_LON, 4000, 135, &tg.lat, &tg.lon);
-    ais_msg_static(&t, &tg);
-    ais_msg_position(&t, 1, &tg, 20, "AIVDM");
+    at_destination(OWN_LAT, OWN_LON, 4000, 135, &tg.lat, &tg.lon);
+    at_msg_static(&t, &tg);
+    at_msg_position(&t, 1, &tg, 20, "AIVDM");
     memset(&a, 0, sizeof a);
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -366,10 +366,10 @@ static void udp_feed(void)
         out[len] = '\0';
     CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
           "irisrender on udp: status %d: %s", status, out ? out : "");
-    n = out ? ais_parse_list(out, l, 4) : 0;
+    n = out ? at_parse_list(out, l, 4) : 0;
     CHECK(n == 1 && !strcmp(l[0].name, "UDP TEST"),
           "%d listed from the UDP feed: %s", n, out ? out : "");
-    ais_check_placed(l, n, &tg, OWN_LAT, OWN_LON);
+    at_check_placed(l, n, &tg, OWN_LAT, OWN_LON);
     free(out);
     free(t.s);
 }
@@ -390,24 +390,24 @@ static void picture(void)
                            0, 0, 0, 0, 90};
     struct text t = {0};
     char args[1400], *out = NULL, png[800];
-    const char *dir = ais_case_dir("picture"), *log;
+    const char *dir = at_case_dir("picture"), *log;
     unsigned *img, sky, sea;
     int w, h, rc, x, y, col15, horizon, hits_ahead = 0, hits15 = 0, other = 0;
 
-    ais_destination(OWN_LAT, OWN_LON, 3000, 0, &ahead.lat, &ahead.lon);
-    ais_destination(OWN_LAT, OWN_LON, 3000, 90, &abeam.lat, &abeam.lon);
-    ais_destination(OWN_LAT, OWN_LON, 3000, 15, &bow15.lat, &bow15.lon);
-    ais_msg_static(&t, &ahead);
-    ais_msg_static(&t, &abeam);
-    ais_msg_static(&t, &bow15);
-    ais_msg_position(&t, 1, &ahead, 0, "AIVDM");
-    ais_msg_position(&t, 1, &abeam, 0, "AIVDM");
-    ais_msg_position(&t, 1, &bow15, 0, "AIVDM");
-    log = ais_write_log(dir, "picture.nmea", &t);
+    at_destination(OWN_LAT, OWN_LON, 3000, 0, &ahead.lat, &ahead.lon);
+    at_destination(OWN_LAT, OWN_LON, 3000, 90, &abeam.lat, &abeam.lon);
+    at_destination(OWN_LAT, OWN_LON, 3000, 15, &bow15.lat, &bow15.lon);
+    at_msg_static(&t, &ahead);
+    at_msg_static(&t, &abeam);
+    at_msg_static(&t, &bow15);
+    at_msg_position(&t, 1, &ahead, 0, "AIVDM");
+    at_msg_position(&t, 1, &abeam, 0, "AIVDM");
+    at_msg_position(&t, 1, &bow15, 0, "AIVDM");
+    log = at_write_log(dir, "picture.nmea", &t);
     snprintf(png, sizeof png, "%s/view.png", dir);
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f,0 -s 320x240 "
              "--labels off -o %s", log, OWN_LAT, OWN_LON, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %s", rc, out);
     img = test_read_png(png, &w, &h);
     CHECK(img && w == 320 && h == 240, "the picture");
@@ -447,7 +447,7 @@ static void picture(void)
     /* with labels: the name's pixels in the label colour above the ship */
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f,0 -s 320x240 "
              "-o %s", log, OWN_LAT, OWN_LON, png);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     img = test_read_png(png, &w, &h);
     CHECK(rc == 0 && img, "labelled picture: %s", out);
     if (img) {
@@ -466,7 +466,7 @@ static void picture(void)
 }
 int main(void)
 {
-    if (!ais_have_gpsdecode("irisrender --ais feeds"))
+    if (!at_have_gpsdecode("irisrender --ais feeds"))
         return 0;
     TEST_RUN(replay_and_fade);
     TEST_RUN(bad_input);

@@ -45,14 +45,14 @@ static void msg_class_b(struct text *t, const struct vessel *v, int second)
 {
     struct bits w = {.n = 0};
 
-    ais_put_header(&w, 18, v->mmsi);
-    ais_put(&w, 0, 8);
-    ais_put_motion(&w, v, 0, second);
-    ais_put(&w, 0, 2);
-    ais_put(&w, 1, 1);
-    ais_put(&w, 0, 6);
-    ais_put(&w, 0, 20);
-    ais_emit(t, &w, "AIVDM");
+    at_put_header(&w, 18, v->mmsi);
+    at_put(&w, 0, 8);
+    at_put_motion(&w, v, 0, second);
+    at_put(&w, 0, 2);
+    at_put(&w, 1, 1);
+    at_put(&w, 0, 6);
+    at_put(&w, 0, 20);
+    at_emit(t, &w, "AIVDM");
 }
 
 /* Type 19: the extended class B report (table 62). */
@@ -61,19 +61,19 @@ static void msg_class_b_ext(struct text *t, const struct vessel *v,
 {
     struct bits w = {.n = 0};
 
-    ais_put_header(&w, 19, v->mmsi);
-    ais_put(&w, 0, 8);
-    ais_put_motion(&w, v, 0, second);
-    ais_put(&w, 0, 4);
-    ais_put_text(&w, v->name, 20);
-    ais_put(&w, v->shiptype, 8);
-    ais_put_dimensions(&w, v);
-    ais_put(&w, 1, 4);
-    ais_put(&w, 0, 1);
-    ais_put(&w, 1, 1);
-    ais_put(&w, 0, 1);
-    ais_put(&w, 0, 4);
-    ais_emit(t, &w, "AIVDM");
+    at_put_header(&w, 19, v->mmsi);
+    at_put(&w, 0, 8);
+    at_put_motion(&w, v, 0, second);
+    at_put(&w, 0, 4);
+    at_put_text(&w, v->name, 20);
+    at_put(&w, v->shiptype, 8);
+    at_put_dimensions(&w, v);
+    at_put(&w, 1, 4);
+    at_put(&w, 0, 1);
+    at_put(&w, 1, 1);
+    at_put(&w, 0, 1);
+    at_put(&w, 0, 4);
+    at_emit(t, &w, "AIVDM");
 }
 
 /* Type 24: class B static data, part A (name) and part B (type, size;
@@ -82,18 +82,18 @@ static void msg_24(struct text *t, const struct vessel *v, int part)
 {
     struct bits w = {.n = 0};
 
-    ais_put_header(&w, 24, v->mmsi);
-    ais_put(&w, part, 2);
+    at_put_header(&w, 24, v->mmsi);
+    at_put(&w, part, 2);
     if (part == 0) {
-        ais_put_text(&w, v->name, 20);
+        at_put_text(&w, v->name, 20);
     } else {
-        ais_put(&w, v->shiptype, 8);
-        ais_put(&w, 0, 18 + 4 + 20);
-        ais_put_text(&w, "PB9876", 7);
-        ais_put_dimensions(&w, v);
-        ais_put(&w, 0, 6);
+        at_put(&w, v->shiptype, 8);
+        at_put(&w, 0, 18 + 4 + 20);
+        at_put_text(&w, "PB9876", 7);
+        at_put_dimensions(&w, v);
+        at_put(&w, 0, 6);
     }
-    ais_emit(t, &w, "AIVDM");
+    at_emit(t, &w, "AIVDM");
 }
 
 /* ====================================================================== */
@@ -109,7 +109,7 @@ static void every_position_type(void)
     struct vessel v[10];
     struct listed l[16];
     char args[1200], *out = NULL;
-    const char *dir = ais_case_dir("types"), *log;
+    const char *dir = at_case_dir("types"), *log;
     int i, n, rc;
 
     for (i = 0; i < 10; i++) {
@@ -118,24 +118,24 @@ static void every_position_type(void)
         v[i].name = "";
         v[i].shiptype = 70;
         v[i].heading = 90;
-        ais_destination(OWN_LAT, OWN_LON, 500.0 * pow(1.45, i), 37.0 * i + 5,
-                    &v[i].lat, &v[i].lon);
+        at_destination(OWN_LAT, OWN_LON, 500.0 * pow(1.45, i), 37.0 * i + 5,
+                       &v[i].lat, &v[i].lon);
         if (types[i % 5] == 19)
             msg_class_b_ext(&t, &v[i], 10);
         else if (types[i % 5] == 18)
             msg_class_b(&t, &v[i], 10);
         else
-            ais_msg_position(&t, types[i % 5], &v[i], 10, "AIVDM");
+            at_msg_position(&t, types[i % 5], &v[i], 10, "AIVDM");
     }
-    log = ais_write_log(dir, "types.nmea", &t);
+    log = at_write_log(dir, "types.nmea", &t);
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f --list", log,
              OWN_LAT, OWN_LON);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "exit status %d: %s", rc, out);
-    n = ais_parse_list(out, l, 16);
+    n = at_parse_list(out, l, 16);
     CHECK(n == 10, "%d lines listed, want 10:\n%s", n, out);
     for (i = 0; i < 10; i++)
-        ais_check_placed(l, n, &v[i], OWN_LAT, OWN_LON);
+        at_check_placed(l, n, &v[i], OWN_LAT, OWN_LON);
     for (i = 1; i < n; i++)
         CHECK(l[i].range >= l[i - 1].range, "not sorted by range");
     CHECK(!strstr(out, "warning"), "a warning on good input: %s", out);
@@ -161,35 +161,35 @@ static void static_data(void)
     const struct listed *g;
     int n, rc;
 
-    ais_destination(OWN_LAT, OWN_LON, 1500, 10, &a.lat, &a.lon);
-    ais_destination(OWN_LAT, OWN_LON, 2500, 100, &b.lat, &b.lon);
-    ais_destination(OWN_LAT, OWN_LON, 3500, 200, &c.lat, &c.lon);
-    ais_destination(OWN_LAT, OWN_LON, 4500, 300, &d.lat, &d.lon);
-    ais_msg_static(&t, &a);
-    ais_msg_position(&t, 1, &a, 5, "AIVDM");
+    at_destination(OWN_LAT, OWN_LON, 1500, 10, &a.lat, &a.lon);
+    at_destination(OWN_LAT, OWN_LON, 2500, 100, &b.lat, &b.lon);
+    at_destination(OWN_LAT, OWN_LON, 3500, 200, &c.lat, &c.lon);
+    at_destination(OWN_LAT, OWN_LON, 4500, 300, &d.lat, &d.lon);
+    at_msg_static(&t, &a);
+    at_msg_position(&t, 1, &a, 5, "AIVDM");
     msg_class_b_ext(&t, &b, 5);
     msg_class_b(&t, &c, 5);
     msg_24(&t, &c, 0);
     msg_24(&t, &c, 1);
-    ais_msg_position(&t, 3, &d, 5, "AIVDM");
-    ais_msg_static(&t, &d);
-    log = ais_write_log(ais_case_dir("static"), "static.nmea", &t);
+    at_msg_position(&t, 3, &d, 5, "AIVDM");
+    at_msg_static(&t, &d);
+    log = at_write_log(at_case_dir("static"), "static.nmea", &t);
     snprintf(args, sizeof args, "--ais %s --own-at %.6f,%.6f --list", log,
              OWN_LAT, OWN_LON);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "exit status %d: %s", rc, out);
-    n = ais_parse_list(out, l, 8);
+    n = at_parse_list(out, l, 8);
     CHECK(n == 4, "%d listed, want 4:\n%s", n, out);
-    CHECK((g = ais_find(l, n, a.mmsi)) && !strcmp(g->name, "NORDIC STAR") &&
+    CHECK((g = at_find(l, n, a.mmsi)) && !strcmp(g->name, "NORDIC STAR") &&
           !strcmp(g->type, "tanker"), "type 5 (multi-part): %s", out);
-    CHECK((g = ais_find(l, n, b.mmsi)) && !strcmp(g->name, "WATERLELIE") &&
+    CHECK((g = at_find(l, n, b.mmsi)) && !strcmp(g->name, "WATERLELIE") &&
           !strcmp(g->type, "pleasure"), "type 19: %s", out);
-    CHECK((g = ais_find(l, n, c.mmsi)) && !strcmp(g->name, "SMIT TAK") &&
+    CHECK((g = at_find(l, n, c.mmsi)) && !strcmp(g->name, "SMIT TAK") &&
           !strcmp(g->type, "tug"), "type 24 A and B: %s", out);
-    CHECK((g = ais_find(l, n, d.mmsi)) && !strcmp(g->name, "ZEEMEEUW") &&
+    CHECK((g = at_find(l, n, d.mmsi)) && !strcmp(g->name, "ZEEMEEUW") &&
           !strcmp(g->type, "fishing"), "type 5 after the position: %s", out);
-    ais_check_placed(l, n, &a, OWN_LAT, OWN_LON);
-    ais_check_placed(l, n, &d, OWN_LAT, OWN_LON);
+    at_check_placed(l, n, &a, OWN_LAT, OWN_LON);
+    at_check_placed(l, n, &d, OWN_LAT, OWN_LON);
     free(out);
     free(t.s);
 }
@@ -206,48 +206,48 @@ static void own_ship_sources(void)
     const char *log;
     int n, rc;
 
-    ais_destination(own.lat, own.lon, 5000, 250, &tg.lat, &tg.lon);
+    at_destination(own.lat, own.lon, 5000, 250, &tg.lat, &tg.lon);
     /* GPS: the receiver at own's position, 12:00:05 */
-    ais_gps(&t, 43205, own.lat, own.lon, 30);
-    ais_msg_position(&t, 1, &tg, 5, "AIVDM");
-    log = ais_write_log(ais_case_dir("own"), "gps.nmea", &t);
+    at_gps(&t, 43205, own.lat, own.lon, 30);
+    at_msg_position(&t, 1, &tg, 5, "AIVDM");
+    log = at_write_log(at_case_dir("own"), "gps.nmea", &t);
     snprintf(args, sizeof args, "--ais %s --list", log);
-    rc = ais_run(args, &out);
-    n = ais_parse_list(out, l, 8);
+    rc = at_run(args, &out);
+    n = at_parse_list(out, l, 8);
     CHECK(rc == 0 && n == 1, "GPS own ship: status %d, %d listed: %s", rc,
           n, out);
-    ais_check_placed(l, n, &tg, own.lat, own.lon);
+    at_check_placed(l, n, &tg, own.lat, own.lon);
     free(out);
 
     /* --own: a vessel of the feed, which is then not listed */
-    ais_msg_position(&u, 1, &own, 5, "AIVDM");
-    ais_msg_position(&u, 1, &tg, 5, "AIVDM");
-    log = ais_write_log(ais_case_dir("own"), "own.nmea", &u);
+    at_msg_position(&u, 1, &own, 5, "AIVDM");
+    at_msg_position(&u, 1, &tg, 5, "AIVDM");
+    log = at_write_log(at_case_dir("own"), "own.nmea", &u);
     snprintf(args, sizeof args, "--ais %s --own %lu --list", log, own.mmsi);
-    rc = ais_run(args, &out);
-    n = ais_parse_list(out, l, 8);
+    rc = at_run(args, &out);
+    n = at_parse_list(out, l, 8);
     CHECK(rc == 0 && n == 1, "--own: status %d, %d listed: %s", rc, n, out);
-    ais_check_placed(l, n, &tg, own.lat, own.lon);
+    at_check_placed(l, n, &tg, own.lat, own.lon);
     free(out);
 
     /* !AIVDO: own ship's transponder */
     u.n = 0;
-    ais_msg_position(&u, 1, &own, 5, "AIVDO");
-    ais_msg_position(&u, 1, &tg, 5, "AIVDM");
-    log = ais_write_log(ais_case_dir("own"), "vdo.nmea", &u);
+    at_msg_position(&u, 1, &own, 5, "AIVDO");
+    at_msg_position(&u, 1, &tg, 5, "AIVDM");
+    log = at_write_log(at_case_dir("own"), "vdo.nmea", &u);
     snprintf(args, sizeof args, "--ais %s --list", log);
-    rc = ais_run(args, &out);
-    n = ais_parse_list(out, l, 8);
+    rc = at_run(args, &out);
+    n = at_parse_list(out, l, 8);
     CHECK(rc == 0 && n == 1, "!AIVDO: status %d, %d listed: %s", rc, n, out);
-    ais_check_placed(l, n, &tg, own.lat, own.lon);
+    at_check_placed(l, n, &tg, own.lat, own.lon);
     free(out);
 
     /* no own ship at all is an error */
     u.n = 0;
-    ais_msg_position(&u, 1, &tg, 5, "AIVDM");
-    log = ais_write_log(ais_case_dir("own"), "none.nmea", &u);
+    at_msg_position(&u, 1, &tg, 5, "AIVDM");
+    log = at_write_log(at_case_dir("own"), "none.nmea", &u);
     snprintf(args, sizeof args, "--ais %s --list", log);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 1 && strstr(out, "--own-at"), "no own ship: status %d: %s",
           rc, out);
     free(out);
@@ -267,21 +267,21 @@ static void dead_reckoning(void)
     double lat2, lon2, range, bearing;
     int n, rc;
 
-    ais_destination(OWN_LAT, OWN_LON, 3000, 0, &tg.lat, &tg.lon);
-    ais_gps(&t, 43200, OWN_LAT, OWN_LON, 0);
-    ais_msg_position(&t, 1, &tg, 10, "AIVDM");
-    ais_gps(&t, 43270, OWN_LAT, OWN_LON, 0);
-    log = ais_write_log(ais_case_dir("dr"), "dr.nmea", &t);
+    at_destination(OWN_LAT, OWN_LON, 3000, 0, &tg.lat, &tg.lon);
+    at_gps(&t, 43200, OWN_LAT, OWN_LON, 0);
+    at_msg_position(&t, 1, &tg, 10, "AIVDM");
+    at_gps(&t, 43270, OWN_LAT, OWN_LON, 0);
+    log = at_write_log(at_case_dir("dr"), "dr.nmea", &t);
     snprintf(args, sizeof args, "--ais %s --list", log);
-    rc = ais_run(args, &out);
-    n = ais_parse_list(out, l, 4);
+    rc = at_run(args, &out);
+    n = at_parse_list(out, l, 4);
     CHECK(rc == 0 && n == 1, "status %d, %d listed: %s", rc, n, out);
-    ais_destination(tg.lat, tg.lon, 60 * 10 * 1852.0 / 3600, 90, &lat2, &lon2);
-    ais_great_circle(OWN_LAT, OWN_LON, lat2, lon2, &range, &bearing);
+    at_destination(tg.lat, tg.lon, 60 * 10 * 1852.0 / 3600, 90, &lat2, &lon2);
+    at_great_circle(OWN_LAT, OWN_LON, lat2, lon2, &range, &bearing);
     if (n == 1) {
         CHECK(fabs(l[0].range - range) < 0.01 * range,
               "range %.1f, want %.1f", l[0].range, range);
-        CHECK(ais_angle_diff(l[0].bearing, bearing) < 0.5,
+        CHECK(at_angle_diff(l[0].bearing, bearing) < 0.5,
               "bearing %.2f, want %.2f", l[0].bearing, bearing);
     }
     free(out);
@@ -330,31 +330,31 @@ static void harbour_log(struct text *t)
     double tod;
     size_t i;
 
-    ais_next_seq = 0;
+    at_next_seq = 0;
     for (tod = 43200; tod <= 43500; tod += 10) {
         int second = (int)fmod(tod, 60);
-        ais_gps(t, tod, HB_LAT, HB_LON, 270);
+        at_gps(t, tod, HB_LAT, HB_LON, 270);
         for (i = 0; i < HB_N; i++) {
             struct vessel v = harbour[i];
             double back = v.sog * 1852.0 / 3600 * (43500 - tod), lat, lon;
             int class_b = v.shiptype == 37 || v.shiptype == 30 ||
                           v.shiptype == 90;
-            ais_destination(HB_LAT, HB_LON, harbour_range[i], harbour_bearing[i],
-                        &lat, &lon);
+            at_destination(HB_LAT, HB_LON, harbour_range[i], harbour_bearing[i],
+                           &lat, &lon);
             /* where it was at tod: back along its course */
-            ais_destination(lat, lon, back, v.cog + 180, &v.lat, &v.lon);
+            at_destination(lat, lon, back, v.cog + 180, &v.lat, &v.lon);
             if (class_b && fmod(tod - 43200, 30) != 0 && tod != 43500)
                 continue;
             if (fmod(tod - 43200, 60) == 0) {
                 if (!class_b)
-                    ais_msg_static(t, &v);
+                    at_msg_static(t, &v);
                 else if (v.name[0]) {
                     msg_24(t, &v, 0);
                     msg_24(t, &v, 1);
                 }
             }
             if (!class_b)
-                ais_msg_position(t, i % 3 + 1, &v, second, "AIVDM");
+                at_msg_position(t, i % 3 + 1, &v, second, "AIVDM");
             else if (v.shiptype == 37)
                 msg_class_b_ext(t, &v, second);
             else
@@ -365,8 +365,8 @@ static void harbour_log(struct text *t)
 
 static void harbour_truth(size_t i, double *lat, double *lon)
 {
-    ais_destination(HB_LAT, HB_LON, harbour_range[i], harbour_bearing[i], lat,
-                lon);
+    at_destination(HB_LAT, HB_LON, harbour_range[i], harbour_bearing[i], lat,
+                   lon);
 }
 
 /* The acceptance test on the committed log: every vessel that reported
@@ -387,14 +387,14 @@ static void harbour_accepted(void)
           "%s is not what --write-harbour writes", path);
     free(committed);
     snprintf(args, sizeof args, "--ais %s --list", path);
-    rc = ais_run(args, &out);
+    rc = at_run(args, &out);
     CHECK(rc == 0, "status %d: %s", rc, out);
-    n = ais_parse_list(out, l, 32);
+    n = at_parse_list(out, l, 32);
     CHECK(n == (int)HB_N, "%d listed, want %d:\n%s", n, (int)HB_N, out);
     for (i = 0; i < HB_N; i++) {
         struct vessel v = harbour[i];
         harbour_truth(i, &v.lat, &v.lon);
-        ais_check_placed(l, n, &v, HB_LAT, HB_LON);
+        at_check_placed(l, n, &v, HB_LAT, HB_LON);
     }
     CHECK(!strstr(out, "warning"), "warnings on the harbour log: %s", out);
     free(out);
@@ -413,7 +413,7 @@ int main(int argc, char **argv)
         free(t.s);
         return 0;
     }
-    if (!ais_have_gpsdecode("irisrender --ais"))
+    if (!at_have_gpsdecode("irisrender --ais"))
         return 0;
     TEST_RUN(every_position_type);
     TEST_RUN(static_data);

@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_clip_functions.c - homogeneous clipping (docs/design.md, "Clipping"): the
- * near plane with colour and z interpolated at the clip points, polygons
- * fully outside each plane, w <= 0, the thesis's one-polygon ocean seen
- * from a bridge, shared edges that cross clip planes, and the clipper's
- * own functions igl_clip_polygon, igl_clip_line and igl_clip_outcode.
+ * test_clip_functions.c - homogeneous clipping (docs/design.md, "Clipping"):
+ * the near plane with colour and z interpolated at the clip points, polygons
+ * fully outside each plane, w <= 0, the thesis's one-polygon ocean seen from
+ * a bridge, shared edges that cross clip planes, and the clipper's own
+ * functions igl_clip_polygon, igl_clip_line and igl_clip_outcode.
  *
  * Expected values are worked out from the projection by hand (in the
  * comments) or in double precision in the test, never read back from

@@ -84,7 +84,7 @@ static void unknown_display_value_warns(void)
 int main(int argc, char **argv)
 {
     if (argc > 1)
-        return strcmp(argv[1], "window") == 0 ? display_child_window() : 125;
+        return strcmp(argv[1], "window") == 0 ? dp_child_window() : 125;
     TEST_RUN(no_desktop_runs_headless);
     TEST_RUN(unknown_display_value_warns);
     return test_finish();

@@ -34,7 +34,7 @@
 #include "irisgl.h"
 #include "display_help.h"
 
-static void compare_screen(const char *dir, const char *display_dpy)
+static void compare_screen(const char *dir, const char *dp_dpy)
 {
     char cmd[1400], path[1200];
     int sw = 0, sh = 0, fw = 0, fh = 0;
@@ -42,9 +42,10 @@ static void compare_screen(const char *dir, const char *display_dpy)
     unsigned *frame;
     long differ = 0;
     snprintf(path, sizeof path, "%s/screen.xwd", dir);
-    snprintf(cmd, sizeof cmd, "xwd -root -silent -display %s > %s", display_dpy, path);
-    CHECK(display_run(cmd) == 0, "xwd failed");
-    screen = display_read_xwd(path, &sw, &sh);
+    snprintf(cmd, sizeof cmd, "xwd -root -silent -display %s > %s", dp_dpy,
+             path);
+    CHECK(dp_run(cmd) == 0, "xwd failed");
+    screen = dp_read_xwd(path, &sw, &sh);
     snprintf(path, sizeof path, "%s/f.png", dir);
     frame = test_read_png(path, &fw, &fh);
     CHECK(screen && sw == 1280 && sh == 1024, "screenshot %dx%d", sw, sh);
@@ -80,7 +81,7 @@ static int child_lost(void)
             printf("ready\n");
             fflush(stdout);
         }
-        display_wait_ms(5);
+        dp_wait_ms(5);
     }
     return 0;
 }
@@ -93,11 +94,11 @@ static FILE *spawn_ready(const char *mode, const char *dir, pid_t *prog)
     char line[128] = "", out[1200];
     FILE *from = NULL;
     snprintf(out, sizeof out, "%s/f.png", dir);
-    *prog = display_spawn_shown(mode, display_dpy, out, NULL, &from);
+    *prog = dp_spawn_shown(mode, dp_dpy, out, NULL, &from);
     CHECK(*prog > 0 && from, "the program did not start");
     if (*prog <= 0 || !from)
         return NULL;
-    CHECK(display_read_line(from, line, sizeof line) && !strcmp(line, "ready\n"),
+    CHECK(dp_read_line(from, line, sizeof line) && !strcmp(line, "ready\n"),
           "the program said '%s'", line);
     return from;
 }
@@ -111,19 +112,19 @@ static void live_window_under_xvfb(void)
     int status;
     if (!(from = spawn_ready("window", dir, &prog)))
         return;
-    display_wait_ms(300);                       /* the window is mapped and drawn */
-    compare_screen(dir, display_dpy);
+    dp_wait_ms(300);                       /* the window is mapped and drawn */
+    compare_screen(dir, dp_dpy);
     /* screen (150, 273) in IRIS coordinates is desktop (150, 750) */
     snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 150 750 click 1 "
-             "type q", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
+             "type q", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
     line[0] = 0;
-    CHECK(display_read_line(from, line, sizeof line) &&
+    CHECK(dp_read_line(from, line, sizeof line) &&
           !strcmp(line, "press 150 273\n"), "after the click: '%s'", line);
     line[0] = 0;
-    CHECK(display_read_line(from, line, sizeof line) && !strcmp(line, "quit\n"),
+    CHECK(dp_read_line(from, line, sizeof line) && !strcmp(line, "quit\n"),
           "after typing q: '%s'", line);
-    status = display_wait_end(prog, 3000);
+    status = dp_wait_end(prog, 3000);
     CHECK(status >= 0, "the program did not end");
     CHECK(status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0,
           "program status %#x", status);
@@ -144,13 +145,13 @@ static void irisrender_window_under_xvfb(void)
     char cmd[1400];
     double t0;
     int rc;
-    display_no_leak_check();                    /* for the irisrender runs */
+    dp_no_leak_check();                    /* for the irisrender runs */
     /* 10 frames at 50 frames/s take at least 0.2 s when paced */
     snprintf(cmd, sizeof cmd, "DISPLAY=%s SDL_VIDEODRIVER=x11 %s/irisrender "
-             "--window -n 10 -r 50 -q -s 160x120 scenes/bridge.scene", display_dpy,
+             "--window -n 10 -r 50 -q -s 160x120 scenes/bridge.scene", dp_dpy,
              bindir);
     t0 = seconds();
-    rc = display_run(cmd);
+    rc = dp_run(cmd);
     CHECK(rc == 0, "irisrender --window -n 10: exit %d", rc);
     CHECK(seconds() - t0 >= 0.2, "10 frames at 50/s took %.3f s",
           seconds() - t0);
@@ -169,8 +170,8 @@ static void irisrender_window_under_xvfb(void)
              "key Escape; sleep 3; xdotool key Escape 2>/dev/null; "
              "wait $pid; rc=$?; cat \"$e\" >&2; "
              "grep -q 'cannot be shown' \"$e\" || break; "
-             "done; rm -f \"$e\"; exit $rc", display_dpy, bindir);
-    rc = display_run(cmd);
+             "done; rm -f \"$e\"; exit $rc", dp_dpy, bindir);
+    rc = dp_run(cmd);
     CHECK(rc == 0, "irisrender --window ended by Esc: exit %d", rc);
 }
 
@@ -180,7 +181,7 @@ static void display_lost_mid_run(void)
 {
     const char *dir = test_case_dir("display", "lost");
     char name[32], line[128] = "", out[1200], err[1200], *text;
-    pid_t server = display_start_xvfb(name, sizeof name), prog;
+    pid_t server = dp_start_xvfb(name, sizeof name), prog;
     int status;
     FILE *from = NULL;
     CHECK(server > 0, "a second Xvfb did not start");
@@ -188,18 +189,18 @@ static void display_lost_mid_run(void)
         return;
     snprintf(out, sizeof out, "%s/f%%04d.png", dir);
     snprintf(err, sizeof err, "%s/stderr", dir);
-    prog = display_spawn_shown("lost", name, out, err, &from);
+    prog = dp_spawn_shown("lost", name, out, err, &from);
     CHECK(prog > 0 && from, "the program did not start");
     if (prog <= 0 || !from) {
         kill(server, SIGKILL);
         waitpid(server, NULL, 0);
         return;
     }
-    CHECK(display_read_line(from, line, sizeof line) && !strcmp(line, "ready\n"),
+    CHECK(dp_read_line(from, line, sizeof line) && !strcmp(line, "ready\n"),
           "the program said '%s'", line);
     kill(server, SIGKILL);
     waitpid(server, NULL, 0);
-    status = display_wait_end(prog, 20000);
+    status = dp_wait_end(prog, 20000);
     CHECK(status >= 0, "the program did not end");
     CHECK(status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0,
           "program status %#x after the desktop went away", status);
@@ -254,26 +255,26 @@ static void timers_tick_at_retraces_under_xvfb(void)
         return;
     /* 20 events 6 retraces apart: 2 s, never less (the first comes 6
      * retraces after qdevice). */
-    CHECK(display_read_line(from, line, sizeof line) &&
+    CHECK(dp_read_line(from, line, sizeof line) &&
               sscanf(line, "timer %lf", &took) == 1,
           "no timer events came: '%s'", line);
     CHECK(took >= 1.9 && took < 5.0, "20 events every 6 retraces took %.3f s, "
           "want 2", took);
-    CHECK(display_wait_end(prog, 3000) >= 0, "the program did not end");
+    CHECK(dp_wait_end(prog, 3000) >= 0, "the program did not end");
     fclose(from);
 }
 int main(int argc, char **argv)
 {
     if (argc > 1)
-        return strcmp(argv[1], "window") == 0 ? display_child_window()
+        return strcmp(argv[1], "window") == 0 ? dp_child_window()
                : strcmp(argv[1], "lost") == 0 ? child_lost()
                : strcmp(argv[1], "timer") == 0 ? child_timer() : 125;
-    if (display_xvfb_begin("live_window_under_xvfb")) {
+    if (dp_xvfb_begin("live_window_under_xvfb")) {
         TEST_RUN(live_window_under_xvfb);
         TEST_RUN(irisrender_window_under_xvfb);
         TEST_RUN(display_lost_mid_run);
         TEST_RUN(timers_tick_at_retraces_under_xvfb);
-        display_xvfb_end();
+        dp_xvfb_end();
     }
     return test_finish();
 }

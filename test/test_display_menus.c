@@ -131,10 +131,11 @@ static uint32_t *grab_screen(const char *dir)
     int sw = 0, sh = 0;
     uint32_t *screen;
     snprintf(path, sizeof path, "%s/screen.xwd", dir);
-    snprintf(cmd, sizeof cmd, "xwd -root -silent -display %s > %s", display_dpy, path);
-    if (display_run(cmd) != 0)
+    snprintf(cmd, sizeof cmd, "xwd -root -silent -display %s > %s", dp_dpy,
+             path);
+    if (dp_run(cmd) != 0)
         return NULL;
-    screen = display_read_xwd(path, &sw, &sh);
+    screen = dp_read_xwd(path, &sw, &sh);
     if (screen && (sw != 1280 || sh != 1024)) {
         free(screen);
         return NULL;
@@ -153,7 +154,7 @@ static int wait_for_pixel(const char *dir, int x, int y, uint32_t bgr,
         free(screen);
         if (now == is)
             return 1;
-        display_wait_ms(100);
+        dp_wait_ms(100);
     }
     return 0;
 }
@@ -165,11 +166,11 @@ static pid_t start_shown(const char *mode, const char *dir, FILE **from)
     char line[128] = "", out[1200];
     pid_t prog;
     snprintf(out, sizeof out, "%s/f.png", dir);
-    prog = display_spawn_shown(mode, display_dpy, out, NULL, from);
+    prog = dp_spawn_shown(mode, dp_dpy, out, NULL, from);
     CHECK(prog > 0 && *from, "the program did not start");
     if (prog <= 0 || !*from)
         return -1;
-    CHECK(display_read_line(*from, line, sizeof line) && !strcmp(line, "ready\n"),
+    CHECK(dp_read_line(*from, line, sizeof line) && !strcmp(line, "ready\n"),
           "the program said '%s'", line);
     return prog;
 }
@@ -177,7 +178,7 @@ static pid_t start_shown(const char *mode, const char *dir, FILE **from)
 /* The child ends (within 5 s) with status 0. */
 static void ends_cleanly(pid_t prog, FILE *from)
 {
-    int status = display_wait_end(prog, 5000);
+    int status = dp_wait_end(prog, 5000);
     CHECK(status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0,
           "program status %#x", status);
     fclose(from);
@@ -201,14 +202,14 @@ static long menu_pick(FILE *from, const char *dir, const char *moves,
     long v = -99;
     unsigned long a = 0, b = 0;
     snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 300 673 "
-             "mousedown 3", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
+             "mousedown 3", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
     CHECK(wait_for_pixel(dir, 290, 693, 0xffffff, 1),
           "no menu drawn at the pointer");
     snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool %s sleep 0.2 mouseup 3",
-             display_dpy, moves);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
-    CHECK(display_read_line(from, line, sizeof line) &&
+             dp_dpy, moves);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
+    CHECK(dp_read_line(from, line, sizeof line) &&
           sscanf(line, "pick %ld %lx %lx", &v, &a, &b) == 3,
           "after %s: '%s'", moves, line);
     *under = a == b ? a : 0;
@@ -254,8 +255,8 @@ static void dopup_picks_with_the_mouse(void)
     CHECK(menu_pick(from, dir, "mousemove 300 550", &under) == -1,
           "released outside the menu, something was picked");
     CHECK(under == MENU_BACKGROUND, "lrectread gives %08lx", under);
-    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type q", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
+    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type q", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
     ends_cleanly(prog, from);
 }
 
@@ -286,7 +287,7 @@ static long cursor_settles(const char *dir, int x, int y, uint32_t bgr)
 {
     long misses = -1;
     for (int i = 0; i < 50 && misses != 0; i++) {
-        display_wait_ms(100);
+        dp_wait_ms(100);
         misses = cursor_misses(dir, x, y, bgr);
     }
     return misses;
@@ -307,14 +308,14 @@ static void cursor_drawn_at_the_pointer(void)
     if (prog < 0)
         return;
     /* window pixel (50, 60) is desktop (150, 1023 - 260) */
-    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 150 763", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
+    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 150 763", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
     misses = cursor_settles(dir, 50, 60, 0x1ec80a);
     CHECK(misses == 0, "%ld of 256 cursor pixels wrong at the pointer in "
           "the cursor map's colour (10, 200, 30)", misses);
-    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type r", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
-    CHECK(display_read_line(from, line, sizeof line) && !strcmp(line, "rgb\n"),
+    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type r", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
+    CHECK(dp_read_line(from, line, sizeof line) && !strcmp(line, "rgb\n"),
           "after r: '%s'", line);
     /* the new colour shows without a move (the IRIS redraws the cursor
      * at every retrace) */
@@ -322,17 +323,17 @@ static void cursor_drawn_at_the_pointer(void)
     CHECK(misses == 0, "%ld of 256 cursor pixels wrong in RGBcursor's "
           "colour (250, 20, 40) before any move", misses);
     /* window pixel (120, 90): desktop (220, 733) */
-    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 220 733", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
+    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool mousemove 220 733", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
     misses = cursor_settles(dir, 120, 90, 0x2814fa);
     CHECK(misses == 0, "%ld of 256 cursor pixels wrong where the pointer "
           "went", misses);
     /* where it was, the window's own colour is back */
     CHECK(cursor_misses(dir, 50, 60, bgr_of(0xff2040c0)) == 0,
           "the cursor stayed where the pointer was");
-    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type q", display_dpy);
-    CHECK(display_run(cmd) == 0, "xdotool failed");
-    CHECK(display_read_line(from, line, sizeof line) &&
+    snprintf(cmd, sizeof cmd, "DISPLAY=%s xdotool type q", dp_dpy);
+    CHECK(dp_run(cmd) == 0, "xdotool failed");
+    CHECK(dp_read_line(from, line, sizeof line) &&
           sscanf(line, "under %lx", &under) == 1 && under == 0xff2040c0,
           "lrectread under the cursor: '%s'", line);
     ends_cleanly(prog, from);
@@ -340,13 +341,13 @@ static void cursor_drawn_at_the_pointer(void)
 int main(int argc, char **argv)
 {
     if (argc > 1)
-        return strcmp(argv[1], "window") == 0 ? display_child_window()
+        return strcmp(argv[1], "window") == 0 ? dp_child_window()
                : strcmp(argv[1], "menu") == 0 ? child_menu()
                : strcmp(argv[1], "cursor") == 0 ? child_cursor() : 125;
-    if (display_xvfb_begin("menus_and_cursor_under_xvfb")) {
+    if (dp_xvfb_begin("menus_and_cursor_under_xvfb")) {
         TEST_RUN(dopup_picks_with_the_mouse);
         TEST_RUN(cursor_drawn_at_the_pointer);
-        display_xvfb_end();
+        dp_xvfb_end();
     }
     return test_finish();
 }

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_image_files.c - the image-output stage (lib/image*.c): PNG and EXR round
- * trips, orientation, the atomic replace and its failure modes, the size
- * guards, and the float-to-half conversion.
+ * test_image_files.c - the image-output stage (lib/image*.c): PNG and EXR
+ * round trips, orientation, the atomic replace and its failure modes, the
+ * size guards, and the float-to-half conversion.
  *
  * Every case works in its own directory under $BUILD/test/image/, so
  * "no temporary file left behind" can be checked by listing it.
@@ -56,27 +56,27 @@ static void expect_errno(const char *path, const struct igl_image *img, int e)
 
 static void extensions_are_case_insensitive(void)
 {
-    const char *d = image_case_dir("ext_case");
-    uint32_t *px = image_pattern(9, 7, 1);
+    const char *d = im_case_dir("ext_case");
+    uint32_t *px = im_pattern(9, 7, 1);
     struct igl_image img = {9, 7, px, 0, NULL};
     char err[256];
     unsigned w, h;
     int depth, ctype;
     struct test_exr back;
 
-    CHECK(igl_image_write(image_join(d, "up.PNG"), &img, err, sizeof err) == 0,
+    CHECK(igl_image_write(im_join(d, "up.PNG"), &img, err, sizeof err) == 0,
           "%s", err);
-    CHECK(image_png_header(image_join(d, "up.PNG"), &w, &h, &depth, &ctype),
+    CHECK(im_png_header(im_join(d, "up.PNG"), &w, &h, &depth, &ctype),
           ".PNG did not give a PNG");
-    CHECK(igl_image_write(image_join(d, "mixed.Exr"), &img, err, sizeof err) == 0,
+    CHECK(igl_image_write(im_join(d, "mixed.Exr"), &img, err, sizeof err) == 0,
           "%s", err);
-    CHECK(test_read_exr(image_join(d, "mixed.Exr"), &back, err, sizeof err) == 0,
+    CHECK(test_read_exr(im_join(d, "mixed.Exr"), &back, err, sizeof err) == 0,
           ".Exr did not give an EXR: %s", err);
     test_exr_free(&back);
     /* Only the last extension counts. */
-    CHECK(igl_image_write(image_join(d, "x.png.exr"), &img, err, sizeof err) == 0,
+    CHECK(igl_image_write(im_join(d, "x.png.exr"), &img, err, sizeof err) == 0,
           "%s", err);
-    CHECK(test_read_exr(image_join(d, "x.png.exr"), &back, err, sizeof err) == 0,
+    CHECK(test_read_exr(im_join(d, "x.png.exr"), &back, err, sizeof err) == 0,
           "x.png.exr is not an EXR: %s", err);
     test_exr_free(&back);
     CHECK_DIR_HOLDS(d, "mixed.Exr up.PNG x.png.exr");
@@ -85,14 +85,14 @@ static void extensions_are_case_insensitive(void)
 
 static void unknown_extension_rejected(void)
 {
-    const char *d = image_case_dir("ext_bad");
+    const char *d = im_case_dir("ext_bad");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
     const char *names[] = {"x.jpg", "noext", "x.png.bak", "x.", "x.pngx"};
     char err[256], want[600];
 
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
-        const char *p = image_join(d, names[i]);
+        const char *p = im_join(d, names[i]);
         err[0] = 0;
         CHECK(igl_image_write(p, &img, err, sizeof err) == -1,
               "%s accepted", names[i]);
@@ -103,7 +103,7 @@ static void unknown_extension_rejected(void)
         CHECK(strcmp(err, want) == 0, "message \"%s\"", err);
     }
     /* A dot in a directory name is not an extension. */
-    CHECK(igl_image_write(image_join(d, "dir.png/frame"), &img, err, sizeof err) ==
+    CHECK(igl_image_write(im_join(d, "dir.png/frame"), &img, err, sizeof err) ==
               -1,
           "dir.png/frame accepted");
     CHECK(strstr(err, "unknown image format") != NULL, "message \"%s\"", err);
@@ -114,43 +114,43 @@ static void unknown_extension_rejected(void)
 
 static void missing_directory_fails_cleanly(void)
 {
-    const char *d = image_case_dir("missing_dir");
+    const char *d = im_case_dir("missing_dir");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
 
-    expect_errno(image_join(d, "nope/x.png"), &img, ENOENT);
-    expect_errno(image_join(d, "nope/x.exr"), &img, ENOENT);
+    expect_errno(im_join(d, "nope/x.png"), &img, ENOENT);
+    expect_errno(im_join(d, "nope/x.exr"), &img, ENOENT);
     CHECK_DIR_HOLDS(d, "");
 }
 
 static void unwritable_paths_fail_cleanly(void)
 {
-    const char *d = image_case_dir("unwritable");
+    const char *d = im_case_dir("unwritable");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
     FILE *f;
 
     /* A regular file where a directory should be. */
-    f = fopen(image_join(d, "plain"), "w");
+    f = fopen(im_join(d, "plain"), "w");
     if (f)
         fclose(f);
-    expect_errno(image_join(d, "plain/x.png"), &img, ENOTDIR);
+    expect_errno(im_join(d, "plain/x.png"), &img, ENOTDIR);
 
     /* The target is a directory: the temporary file is written, the
      * rename fails, and the temporary file must go. */
-    mkdir(image_join(d, "isdir.png"), 0777);
-    expect_errno(image_join(d, "isdir.png"), &img, EISDIR);
+    mkdir(im_join(d, "isdir.png"), 0777);
+    expect_errno(im_join(d, "isdir.png"), &img, EISDIR);
     CHECK_DIR_HOLDS(d, "isdir.png plain");
-    CHECK(strcmp(test_listing(image_join(d, "isdir.png")), "") == 0,
-          "isdir.png holds: %s", test_listing(image_join(d, "isdir.png")));
+    CHECK(strcmp(test_listing(im_join(d, "isdir.png")), "") == 0,
+          "isdir.png holds: %s", test_listing(im_join(d, "isdir.png")));
 
     /* A read-only directory (root ignores the mode, so only as a user). */
     if (geteuid() != 0) {
-        mkdir(image_join(d, "ro"), 0555);
-        expect_errno(image_join(d, "ro/x.exr"), &img, EACCES);
-        CHECK(strcmp(test_listing(image_join(d, "ro")), "") == 0, "ro holds: %s",
-              test_listing(image_join(d, "ro")));
-        chmod(image_join(d, "ro"), 0755);
+        mkdir(im_join(d, "ro"), 0555);
+        expect_errno(im_join(d, "ro/x.exr"), &img, EACCES);
+        CHECK(strcmp(test_listing(im_join(d, "ro")), "") == 0, "ro holds: %s",
+              test_listing(im_join(d, "ro")));
+        chmod(im_join(d, "ro"), 0755);
     } else {
         test_note("running as root: read-only directory case skipped");
     }
@@ -160,10 +160,10 @@ static void unwritable_paths_fail_cleanly(void)
  * disk) must leave the old file as it was and no temporary file. */
 static void failed_write_keeps_existing_file(void)
 {
-    const char *d = image_case_dir("keep");
+    const char *d = im_case_dir("keep");
     const int w = 256, h = 256;
     uint32_t *px = noise_pixels(w, h);
-    float *z = image_depth_pattern(w, h);
+    float *z = im_depth_pattern(w, h);
     struct igl_image img = {w, h, px, 1, z};
     const char *names[] = {"keep.png", "keep.exr"};
     struct rlimit old, lim;
@@ -171,7 +171,7 @@ static void failed_write_keeps_existing_file(void)
 
     getrlimit(RLIMIT_FSIZE, &old);
     for (int i = 0; i < 2; i++) {
-        const char *p = image_join(d, names[i]);
+        const char *p = im_join(d, names[i]);
         size_t len = 0;
         char *before, *after;
         FILE *f = fopen(p, "w");
@@ -200,15 +200,15 @@ static void failed_write_keeps_existing_file(void)
         unsigned pw, ph;
         int depth, ctype;
         struct test_exr back;
-        CHECK(igl_image_write(image_join(d, "keep.png"), &img, err, sizeof err) == 0,
-              "%s", err);
-        CHECK(image_png_header(image_join(d, "keep.png"), &pw, &ph, &depth, &ctype) &&
+        CHECK(igl_image_write(im_join(d, "keep.png"), &img, err,
+                              sizeof err) == 0, "%s", err);
+        CHECK(im_png_header(im_join(d, "keep.png"), &pw, &ph, &depth, &ctype) &&
                   pw == (unsigned)w,
               "keep.png not replaced");
-        CHECK(igl_image_write(image_join(d, "keep.exr"), &img, err, sizeof err) == 0,
-              "%s", err);
-        CHECK(test_read_exr(image_join(d, "keep.exr"), &back, err, sizeof err) == 0,
-              "keep.exr not replaced: %s", err);
+        CHECK(igl_image_write(im_join(d, "keep.exr"), &img, err,
+                              sizeof err) == 0, "%s", err);
+        CHECK(test_read_exr(im_join(d, "keep.exr"), &back, err,
+                            sizeof err) == 0, "keep.exr not replaced: %s", err);
         test_exr_free(&back);
     }
     free(px);
@@ -219,21 +219,21 @@ static void long_name_uses_short_temp_name(void)
 {
     /* A 255-byte name leaves no room for ".<name>.XXXXXX": the temporary
      * file must fall back to a short name, and still vanish. */
-    const char *d = image_case_dir("long_name");
+    const char *d = im_case_dir("long_name");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
     char name[256], err[256];
 
     memset(name, 'n', 251);
     memcpy(name + 251, ".png", 5);
-    CHECK(igl_image_write(image_join(d, name), &img, err, sizeof err) == 0, "%s",
+    CHECK(igl_image_write(im_join(d, name), &img, err, sizeof err) == 0, "%s",
           err);
     CHECK_DIR_HOLDS(d, name);
 }
 
 static void new_file_mode_follows_umask(void)
 {
-    const char *d = image_case_dir("mode");
+    const char *d = im_case_dir("mode");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
     const mode_t masks[] = {022, 027, 0};
@@ -242,7 +242,7 @@ static void new_file_mode_follows_umask(void)
 
     for (int i = 0; i < 3; i++) {
         struct stat st;
-        const char *p = image_join(d, i == 1 ? "m.exr" : "m.png");
+        const char *p = im_join(d, i == 1 ? "m.exr" : "m.png");
         umask(masks[i]);
         CHECK(igl_image_write(p, &img, err, sizeof err) == 0, "%s", err);
         CHECK(stat(p, &st) == 0 && (st.st_mode & 0777) == (0666 & ~masks[i]),
@@ -254,7 +254,7 @@ static void new_file_mode_follows_umask(void)
 
 static void bad_sizes_rejected(void)
 {
-    const char *d = image_case_dir("sizes");
+    const char *d = im_case_dir("sizes");
     uint32_t px[4] = {0};
     const struct {
         int w, h;
@@ -265,7 +265,7 @@ static void bad_sizes_rejected(void)
     const char *exts[] = {"s.png", "s.exr"};
 
     for (int e = 0; e < 2; e++) {
-        const char *p = image_join(d, exts[e]);
+        const char *p = im_join(d, exts[e]);
         for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
             struct igl_image img = {bad[i].w, bad[i].h, px, 0, NULL};
             err[0] = 0;
@@ -292,40 +292,40 @@ static void bad_sizes_rejected(void)
 
 static void tiny_and_wide_images(void)
 {
-    const char *d = image_case_dir("shapes");
-    image_png_roundtrip(image_join(d, "one.png"), 1, 1, 0);
-    image_png_roundtrip(image_join(d, "one_a.png"), 1, 1, 1);
-    image_exr_roundtrip(image_join(d, "one.exr"), 1, 1, 0, 1);
-    image_png_roundtrip(image_join(d, "wide.png"), 4096, 3, 0);
-    image_exr_roundtrip(image_join(d, "wide.exr"), 4096, 3, 1, 1);
-    image_png_roundtrip(image_join(d, "tall.png"), 2, 1500, 1);
-    image_exr_roundtrip(image_join(d, "tall.exr"), 3, 1500, 0, 1);
+    const char *d = im_case_dir("shapes");
+    im_png_roundtrip(im_join(d, "one.png"), 1, 1, 0);
+    im_png_roundtrip(im_join(d, "one_a.png"), 1, 1, 1);
+    im_exr_roundtrip(im_join(d, "one.exr"), 1, 1, 0, 1);
+    im_png_roundtrip(im_join(d, "wide.png"), 4096, 3, 0);
+    im_exr_roundtrip(im_join(d, "wide.exr"), 4096, 3, 1, 1);
+    im_png_roundtrip(im_join(d, "tall.png"), 2, 1500, 1);
+    im_exr_roundtrip(im_join(d, "tall.exr"), 3, 1500, 0, 1);
 }
 
 static void full_screen_frame(void)
 {
     /* The IRIS-4D/70G's 1280x1024, as the renderer will write it. */
-    const char *d = image_case_dir("screen");
-    image_png_roundtrip(image_join(d, "screen.png"), 1280, 1024, 0);
-    image_exr_roundtrip(image_join(d, "screen.exr"), 1280, 1024, 0, 1);
+    const char *d = im_case_dir("screen");
+    im_png_roundtrip(im_join(d, "screen.png"), 1280, 1024, 0);
+    im_exr_roundtrip(im_join(d, "screen.exr"), 1280, 1024, 0, 1);
 }
 
 static void messages_are_one_bounded_line(void)
 {
-    const char *d = image_case_dir("messages");
+    const char *d = im_case_dir("messages");
     uint32_t px[4] = {0};
     struct igl_image img = {2, 2, px, 0, NULL};
     char small[12], err[256];
 
     memset(small, 'x', sizeof small);
-    CHECK(igl_image_write(image_join(d, "a.gif"), &img, small, sizeof small) == -1,
+    CHECK(igl_image_write(im_join(d, "a.gif"), &img, small, sizeof small) == -1,
           "a.gif accepted");
     CHECK(memchr(small, 0, sizeof small) != NULL &&
               strcmp(small, "cannot writ") == 0,
           "truncated message \"%.12s\"", small);
-    CHECK(igl_image_write(image_join(d, "a.gif"), &img, NULL, 0) == -1,
+    CHECK(igl_image_write(im_join(d, "a.gif"), &img, NULL, 0) == -1,
           "NULL err: a.gif accepted");
-    CHECK(igl_image_write(image_join(d, "line\nbreak/a.png"), &img, err,
+    CHECK(igl_image_write(im_join(d, "line\nbreak/a.png"), &img, err,
                           sizeof err) == -1,
           "write succeeded");
     CHECK(strchr(err, '\n') == NULL && strstr(err, "line?break"),
@@ -334,7 +334,7 @@ static void messages_are_one_bounded_line(void)
 
 int main(void)
 {
-    image_setup();
+    im_setup();
     TEST_RUN(extensions_are_case_insensitive);
     TEST_RUN(unknown_extension_rejected);
     TEST_RUN(missing_directory_fails_cleanly);

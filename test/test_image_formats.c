@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_image_formats.c - the image-output stage (lib/image*.c): PNG and EXR round
- * trips, orientation, the atomic replace and its failure modes, the size
- * guards, and the float-to-half conversion.
+ * test_image_formats.c - the image-output stage (lib/image*.c): PNG and EXR
+ * round trips, orientation, the atomic replace and its failure modes, the
+ * size guards, and the float-to-half conversion.
  *
  * Every case works in its own directory under $BUILD/test/image/, so
  * "no temporary file left behind" can be checked by listing it.
@@ -35,23 +35,23 @@
 
 static void png_rgb_gradient_odd_size(void)
 {
-    const char *d = image_case_dir("png_rgb");
-    image_png_roundtrip(image_join(d, "grad.png"), 37, 23, 0);
+    const char *d = im_case_dir("png_rgb");
+    im_png_roundtrip(im_join(d, "grad.png"), 37, 23, 0);
     CHECK_DIR_HOLDS(d, "grad.png");
 }
 
 static void png_rgba_keeps_alpha(void)
 {
-    const char *d = image_case_dir("png_rgba");
-    image_png_roundtrip(image_join(d, "alpha.png"), 37, 23, 1);
+    const char *d = im_case_dir("png_rgba");
+    im_png_roundtrip(im_join(d, "alpha.png"), 37, 23, 1);
 }
 
 static void png_bottom_row_is_row_zero(void)
 {
     /* Only framebuffer row 0 is white: it must come back as the bottom
      * row of the picture, i.e. the last row in the file. */
-    const char *d = image_case_dir("png_orient");
-    const char *path = image_join(d, "o.png");
+    const char *d = im_case_dir("png_orient");
+    const char *path = im_join(d, "o.png");
     uint32_t px[5 * 4] = {0};
     struct igl_image img = {5, 4, px, 0, NULL};
     uint32_t top[5];
@@ -62,7 +62,7 @@ static void png_bottom_row_is_row_zero(void)
     for (int x = 0; x < 5; x++)
         px[x] = 0xffffffffu;
     CHECK(igl_image_write(path, &img, err, sizeof err) == 0, "%s", err);
-    CHECK(image_png_top_row(path, top, 5) && top[0] == 0xff000000u,
+    CHECK(im_png_top_row(path, top, 5) && top[0] == 0xff000000u,
           "top row is %08x, want black", top[0]);
     back = test_read_png(path, &w, &h);
     CHECK(back && back[0] == 0xffffffffu && back[5 * 3] == 0xff000000u,
@@ -72,8 +72,8 @@ static void png_bottom_row_is_row_zero(void)
 
 static void exr_rgb_z_roundtrip(void)
 {
-    const char *d = image_case_dir("exr_rgbz");
-    double worst = image_exr_roundtrip(image_join(d, "f.exr"), 37, 23, 0, 1);
+    const char *d = im_case_dir("exr_rgbz");
+    double worst = im_exr_roundtrip(im_join(d, "f.exr"), 37, 23, 0, 1);
     test_note("largest EXR colour error %.3g (half step at 1.0: %.3g)", worst,
               1.0 / 2048);
     CHECK(worst <= 1.0 / 4096, "error %.3g above 2^-12", worst);
@@ -82,18 +82,18 @@ static void exr_rgb_z_roundtrip(void)
 
 static void exr_rgba_and_no_z(void)
 {
-    const char *d = image_case_dir("exr_rgba");
-    image_exr_roundtrip(image_join(d, "a.exr"), 37, 23, 1, 0);
-    image_exr_roundtrip(image_join(d, "az.exr"), 20, 17, 1, 1);
-    image_exr_roundtrip(image_join(d, "rgb.exr"), 16, 16, 0, 0);
+    const char *d = im_case_dir("exr_rgba");
+    im_exr_roundtrip(im_join(d, "a.exr"), 37, 23, 1, 0);
+    im_exr_roundtrip(im_join(d, "az.exr"), 20, 17, 1, 1);
+    im_exr_roundtrip(im_join(d, "rgb.exr"), 16, 16, 0, 0);
 }
 
 static void exr_every_value_is_nearest_half(void)
 {
     /* All 256 levels in one row: each colour must be the half nearest the
      * sRGB decode of v/255, and alpha the half nearest v/255. */
-    const char *d = image_case_dir("exr_levels");
-    const char *path = image_join(d, "levels.exr");
+    const char *d = im_case_dir("exr_levels");
+    const char *path = im_join(d, "levels.exr");
     uint32_t px[256];
     struct igl_image img = {256, 1, px, 1, NULL};
     struct test_exr back;
@@ -129,16 +129,16 @@ static void exr_every_value_is_nearest_half(void)
 
 static void exr_reader_reports_bad_files(void)
 {
-    const char *d = image_case_dir("exr_bad");
+    const char *d = im_case_dir("exr_bad");
     struct test_exr back;
     char err[256] = "";
-    FILE *f = fopen(image_join(d, "junk.exr"), "w");
+    FILE *f = fopen(im_join(d, "junk.exr"), "w");
     fputs("not an exr file at all", f);
     fclose(f);
-    CHECK(test_read_exr(image_join(d, "junk.exr"), &back, err, sizeof err) == -1,
+    CHECK(test_read_exr(im_join(d, "junk.exr"), &back, err, sizeof err) == -1,
           "junk read as EXR");
     CHECK(strncmp(err, "cannot read ", 12) == 0, "message \"%s\"", err);
-    CHECK(test_read_exr(image_join(d, "none.exr"), &back, err, sizeof err) == -1,
+    CHECK(test_read_exr(im_join(d, "none.exr"), &back, err, sizeof err) == -1,
           "missing file read");
     CHECK(back.rgba == NULL && back.z == NULL, "failed read left arrays");
 }
@@ -207,7 +207,7 @@ static void float_to_half_rounds_to_nearest_even(void)
 
 int main(void)
 {
-    image_setup();
+    im_setup();
     TEST_RUN(png_rgb_gradient_odd_size);
     TEST_RUN(png_rgba_keeps_alpha);
     TEST_RUN(png_bottom_row_is_row_zero);

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_light_binding.c - the lighting stage against colours computed here by hand
- * from the thesis's equation (chapter II) as docs/design.md "Lighting"
+ * test_light_binding.c - the lighting stage against colours computed here by
+ * hand from the thesis's equation (chapter II) as docs/design.md "Lighting"
  * states it:
  *
  *   C = Cme + Csa*Cma + sum over lights of atten*spot*[Cla*Cma
@@ -46,9 +46,9 @@ static void old_square_open(void)
  * 4.4, so the next polygon's first vertex has no normal of its own. */
 static void current_normal(double nx, double ny, double nz)
 {
-    light_nrm(nx, ny, nz);
+    lt_nrm(nx, ny, nz);
     bgnpoint();
-    light_vtx(-3.9, -3.9, 0);
+    lt_vtx(-3.9, -3.9, 0);
     endpoint();
 }
 
@@ -56,67 +56,67 @@ static void current_normal(double nx, double ny, double nz)
 
 static void light_position_taken_at_lmbind(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     short light = LIGHT_DEF(POSITION, 0, 0, 1, 0);
-    light_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(), 0);
+    lt_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(), 0);
     /* Bound under rot(90,'x'): (0,0,1,0) becomes (0,-1,0,0) in eye space
      * (about x, z turns towards -y). */
     rot(90, 'x');
     lmbind(LIGHT0, light);
     /* Moving the matrix after lmbind does not move the light. */
-    loadmatrix(light_identity);
-    light_square(0, -1, 0);
-    CHECK_RGB(light_centre(), 1, 1, 1);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0, 0, 0);
+    loadmatrix(lt_identity);
+    lt_square(0, -1, 0);
+    CHECK_RGB(lt_centre(), 1, 1, 1);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0, 0, 0);
     /* Binding again under the identity puts it back at +z. */
     lmbind(LIGHT0, light);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 1, 1, 1);
-    light_square(0, -1, 0);
-    CHECK_RGB(light_centre(), 0, 0, 0);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 1, 1, 1);
+    lt_square(0, -1, 0);
+    CHECK_RGB(lt_centre(), 0, 0, 0);
     winclose(gid);
 }
 
 static void normals_by_inverse_transpose(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     short mat = BARE_MATERIAL(DIFFUSE, 1, 1, 1), lm = DARK_LMODEL();
     double n[3];
     /* scale(1,1,1e-4), N = (0,0.6,0.8), L = (0,0.6,0.8):
      * inverse transpose diag(1,1,1e4): N' = (0, 0.6, 8000)/|.|, N'.L =
      * 0.80005.  (The matrix itself would give (0,1,0)-ish, N.L = 0.6; no
      * renormalisation would clamp to 1.) */
-    light_bind(mat, lm, LIGHT_DEF(POSITION, 0, 3, 4, 0));
+    lt_bind(mat, lm, LIGHT_DEF(POSITION, 0, 3, 4, 0));
     scale(1, 1, 1e-4f);
-    light_square(0, 0.6, 0.8);
+    lt_square(0, 0.6, 0.8);
     n[0] = 0;
     n[1] = 0.6;
     n[2] = 8000;
     igl_normalize3(n);
     {
         double d = 0.6 * n[1] + 0.8 * n[2];
-        CHECK_RGB(light_centre(), d, d, d);
+        CHECK_RGB(lt_centre(), d, d, d);
     }
     /* scale(2,1,1), N = (1,0,1)/sqrt2, L = (0,0,1): N' = (0.5,0,1)/|.|,
      * N'.L = 0.894427 (the matrix itself: 0.447; unnormalised: 0.707). */
-    loadmatrix(light_identity);
+    loadmatrix(lt_identity);
     lmbind(LIGHT0, LIGHT_DEF(POSITION, 0, 0, 1, 0));
     scale(2, 1, 1);
-    light_square(1 / sqrt(2.0), 0, 1 / sqrt(2.0));
-    CHECK_RGB(light_centre(), 0.894427, 0.894427, 0.894427);
+    lt_square(1 / sqrt(2.0), 0, 1 / sqrt(2.0));
+    CHECK_RGB(lt_centre(), 0.894427, 0.894427, 0.894427);
     /* A rotation turns the normal with the geometry: rot(90,'y') takes
      * (-1,0,0) to (0,0,1), and the square in the y-z plane to z = 0. */
-    loadmatrix(light_identity);
+    loadmatrix(lt_identity);
     rot(90, 'y');
-    light_nrm(-1, 0, 0);
+    lt_nrm(-1, 0, 0);
     bgnpolygon();
-    light_vtx(0, -2, 2);
-    light_vtx(0, -2, -2);
-    light_vtx(0, 2, -2);
-    light_vtx(0, 2, 2);
+    lt_vtx(0, -2, 2);
+    lt_vtx(0, -2, -2);
+    lt_vtx(0, 2, -2);
+    lt_vtx(0, 2, 2);
     endpolygon();
-    CHECK_RGB(light_centre(), 1, 1, 1);
+    CHECK_RGB(lt_centre(), 1, 1, 1);
     winclose(gid);
 }
 
@@ -130,7 +130,7 @@ static void normals_by_inverse_transpose(void)
 static void coloured_square(void)
 {
     cpack(0xff3060a0UL);
-    light_square(0, 0, 1);                    /* the normal comes last: lit */
+    lt_square(0, 0, 1);                    /* the normal comes last: lit */
 }
 
 /* Draws coloured_square() and checks its centre: lit to grey level, or
@@ -141,16 +141,16 @@ static void coloured_square(void)
         double level_ = (level);                                           \
         coloured_square();                                                 \
         if (level_ < 0)                                                    \
-            CHECK_RGB(light_centre(), UNLIT_R, UNLIT_G, UNLIT_B);                \
+            CHECK_RGB(lt_centre(), UNLIT_R, UNLIT_G, UNLIT_B);                \
         else                                                               \
-            CHECK_RGB(light_centre(), level_, level_, level_);                   \
+            CHECK_RGB(lt_centre(), level_, level_, level_);                   \
     } while (0)
 
 static void lighting_only_in_mviewing(void)
 {
-    long gid = light_lit_window();
-    light_bind(BARE_MATERIAL(DIFFUSE, 0.5f, 0.5f, 0.5f), DARK_LMODEL(),
-         LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    long gid = lt_lit_window();
+    lt_bind(BARE_MATERIAL(DIFFUSE, 0.5f, 0.5f, 0.5f), DARK_LMODEL(),
+            LIGHT_DEF(POSITION, 0, 0, 1, 0));
     EXPECT_SQUARE(0.5);
     /* MSINGLE with everything bound draws the unlit colour. */
     mmode(MSINGLE);
@@ -166,9 +166,9 @@ static void lighting_only_in_mviewing(void)
 
 static void material_or_lmodel_zero_turns_it_off(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     short mat = BARE_MATERIAL(DIFFUSE, 0.5f, 0.5f, 0.5f), lm = DARK_LMODEL();
-    light_bind(mat, lm, LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    lt_bind(mat, lm, LIGHT_DEF(POSITION, 0, 0, 1, 0));
     EXPECT_SQUARE(0.5);
     lmbind(MATERIAL, 0);
     EXPECT_SQUARE(UNLIT);
@@ -180,18 +180,18 @@ static void material_or_lmodel_zero_turns_it_off(void)
     EXPECT_SQUARE(0.5);
     /* A new window has nothing bound. */
     winclose(gid);
-    gid = light_lit_window();
+    gid = lt_lit_window();
     EXPECT_SQUARE(UNLIT);
     winclose(gid);
 }
 
 static void lmbind_undefined_warns_once_binds_zero(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     short mat = BARE_MATERIAL(DIFFUSE, 0.25f, 0.25f, 0.25f),
           light = LIGHT_DEF(POSITION, 0, 0, 1, 0);
     long before;
-    light_bind(mat, DARK_LMODEL(), light);
+    lt_bind(mat, DARK_LMODEL(), light);
     fx_warn_begin();
     before = irisgl_warning_count();
     for (int i = 0; i < 3; i++)
@@ -219,7 +219,7 @@ static void lmbind_undefined_warns_once_binds_zero(void)
 
 static void lmdef_index_zero_refused(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     long before;
     fx_warn_begin();
     before = irisgl_warning_count();
@@ -233,7 +233,7 @@ static void lmdef_index_zero_refused(void)
     CHECK(irisgl_warning_count() - before == 3, "count grew by %ld, want 3",
           irisgl_warning_count() - before);
     /* Material 0 is still the null material: lighting stays off. */
-    light_bind(0, DARK_LMODEL(), LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    lt_bind(0, DARK_LMODEL(), LIGHT_DEF(POSITION, 0, 0, 1, 0));
     EXPECT_SQUARE(UNLIT);
     fx_warn_end();
     winclose(gid);
@@ -243,77 +243,77 @@ static void lmdef_index_zero_refused(void)
 
 static void lmcolor_modes(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     /* Baseline: diffuse 0.2 under a white light along N, lmodel ambient
      * 0.5 on material ambient 0, specular 0 with SHININESS 10 (N = H). */
     short mat = BARE_MATERIAL(DIFFUSE, 0.2f, 0.2f, 0.2f, SHININESS, 10);
     const double c40 = 0x40 / 255.0, c80 = 0x80 / 255.0, c30 = 0x30 / 255.0;
-    light_bind(mat, LMODEL_DEF(AMBIENT, 0.5f, 0.5f, 0.5f),
-         LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    lt_bind(mat, LMODEL_DEF(AMBIENT, 0.5f, 0.5f, 0.5f),
+            LIGHT_DEF(POSITION, 0, 0, 1, 0));
     cpack(0xff00ff00UL);                /* current colour: green */
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2, 0.2, 0.2);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2, 0.2, 0.2);
 
     /* LMC_DIFFUSE: cpack sets the diffuse, even after the normal. */
     lmcolor(LMC_DIFFUSE);
-    light_nrm(0, 0, 1);
+    lt_nrm(0, 0, 1);
     cpack(0xff0080ffUL);                /* (1, 0.502, 0) */
     bgnpolygon();
-    light_square_vertices(0);
+    lt_square_vertices(0);
     endpolygon();
-    CHECK_RGB(light_centre(), 1, c80, 0);
-    light_square(0, 0, 1);                    /* it stays in the material */
-    CHECK_RGB(light_centre(), 1, c80, 0);
+    CHECK_RGB(lt_centre(), 1, c80, 0);
+    lt_square(0, 0, 1);                    /* it stays in the material */
+    CHECK_RGB(lt_centre(), 1, c80, 0);
     /* Binding a material loses the change. */
     lmbind(MATERIAL, mat);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2, 0.2, 0.2);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2, 0.2, 0.2);
 
     /* LMC_EMISSION, LMC_AMBIENT, LMC_SPECULAR, LMC_AD. */
     lmcolor(LMC_EMISSION);
     cpack(0xff000040UL);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2 + c40, 0.2, 0.2);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2 + c40, 0.2, 0.2);
     lmbind(MATERIAL, mat);
     lmcolor(LMC_AMBIENT);
     cpack(0xff404040UL);                /* + 0.5 * 0.251 */
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2 + 0.5 * c40, 0.2 + 0.5 * c40, 0.2 + 0.5 * c40);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2 + 0.5 * c40, 0.2 + 0.5 * c40, 0.2 + 0.5 * c40);
     lmbind(MATERIAL, mat);
     lmcolor(LMC_SPECULAR);
     cpack(0xff303030UL);                /* N.H = 1: + Cms */
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2 + c30, 0.2 + c30, 0.2 + c30);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2 + c30, 0.2 + c30, 0.2 + c30);
     lmbind(MATERIAL, mat);
     lmcolor(LMC_AD);
     cpack(0xff808080UL);                /* 0.5 * 0.502 + 0.502 */
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 1.5 * c80, 1.5 * c80, 1.5 * c80);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 1.5 * c80, 1.5 * c80, 1.5 * c80);
     lmbind(MATERIAL, mat);
 
     /* LMC_NULL ignores colour commands altogether. */
     lmcolor(LMC_NULL);
     cpack(0xff0000ffUL);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2, 0.2, 0.2);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2, 0.2, 0.2);
     /* None of the colour commands since the green one changed the
      * current colour: unlit, the square is green. */
     lmbind(MATERIAL, 0);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0, 1, 0);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0, 1, 0);
     lmbind(MATERIAL, mat);
 
     /* LMC_COLOR: a colour last before a vertex means the vertex is
      * coloured, a normal last means it is lit. */
     lmcolor(LMC_COLOR);
-    light_nrm(0, 0, 1);
+    lt_nrm(0, 0, 1);
     cpack(0xffff0000UL);                /* blue */
     bgnpolygon();
-    light_square_vertices(0);
+    lt_square_vertices(0);
     endpolygon();
-    CHECK_RGB(light_centre(), 0, 0, 1);
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 0.2, 0.2, 0.2);
+    CHECK_RGB(lt_centre(), 0, 0, 1);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 0.2, 0.2, 0.2);
     winclose(gid);
 }
 
@@ -321,40 +321,40 @@ static void lmcolor_modes(void)
 
 static void clockwise_square(double nz)
 {
-    light_nrm(0, 0, nz);
+    lt_nrm(0, 0, nz);
     bgnpolygon();
-    light_vtx(-2, 2, 0);
-    light_vtx(2, 2, 0);
-    light_vtx(2, -2, 0);
-    light_vtx(-2, -2, 0);
+    lt_vtx(-2, 2, 0);
+    lt_vtx(2, 2, 0);
+    lt_vtx(2, -2, 0);
+    lt_vtx(-2, -2, 0);
     endpolygon();
 }
 
 static void twoside_backmaterial(void)
 {
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     short front = BARE_MATERIAL(DIFFUSE, 1, 0, 0);
     short back = BARE_MATERIAL(DIFFUSE, 0, 0, 1);
     short light = LIGHT_DEF(POSITION, 0, 0, 1, 0);
     short two = LMODEL_DEF(AMBIENT, 0, 0, 0, TWOSIDE, 1);
     /* Without TWOSIDE a clockwise polygon whose normal faces away is lit
      * from the front: N.L = -1, black. */
-    light_bind(front, DARK_LMODEL(), light);
+    lt_bind(front, DARK_LMODEL(), light);
     lmbind(BACKMATERIAL, back);
     clockwise_square(-1);
-    CHECK_RGB(light_centre(), 0, 0, 0);
+    CHECK_RGB(lt_centre(), 0, 0, 0);
     /* TWOSIDE: the back face takes BACKMATERIAL and the reversed normal,
      * (0,0,1): N.L = 1, blue. */
     lmbind(LMODEL, two);
     clockwise_square(-1);
-    CHECK_RGB(light_centre(), 0, 0, 1);
+    CHECK_RGB(lt_centre(), 0, 0, 1);
     /* The front face keeps the front material. */
-    light_square(0, 0, 1);
-    CHECK_RGB(light_centre(), 1, 0, 0);
+    lt_square(0, 0, 1);
+    CHECK_RGB(lt_centre(), 1, 0, 0);
     /* Without a BACKMATERIAL the back face uses the front material. */
     lmbind(BACKMATERIAL, 0);
     clockwise_square(-1);
-    CHECK_RGB(light_centre(), 1, 0, 0);
+    CHECK_RGB(lt_centre(), 1, 0, 0);
     winclose(gid);
 }
 
@@ -366,27 +366,27 @@ static void surface_normal_after_vertices(void)
      * (0,0.6,0.8), given after its vertices just before pclos() as in
      * thesis Figure 4.4, gives N.L = 0.8 at every vertex. */
     const long models[2] = { FLAT, GOURAUD };
-    long gid = light_lit_window();
-    light_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
-         LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    long gid = lt_lit_window();
+    lt_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
+            LIGHT_DEF(POSITION, 0, 0, 1, 0));
     for (int m = 0; m < 2; m++) {
         unsigned v;
         int n;
         shademodel(models[m]);
         czclear(0xff000000UL, getgdesc(GD_ZMAX));
         /* First a vertex-normal polygon (left), as Figure 4.4 has. */
-        light_nrm(0, 0, 1);
+        lt_nrm(0, 0, 1);
         pmv(-3.5f, -1, 0);
-        light_nrm(0, 0, 1);
+        lt_nrm(0, 0, 1);
         pdr(-2.5f, -1, 0);
-        light_nrm(0, 0, 1);
+        lt_nrm(0, 0, 1);
         pdr(-2.5f, 1, 0);
-        light_nrm(0, 0, 1);
+        lt_nrm(0, 0, 1);
         pdr(-3.5f, 1, 0);
         pclos();
         /* Then the surface-normal polygon. */
         old_square_open();
-        light_nrm(0, 0.6, 0.8);
+        lt_nrm(0, 0.6, 0.8);
         pclos();
         n = fx_distinct(9, 9, 22, 22, &v);
         CHECK(n == 1, "%s: %d colours in the pmv/pdr polygon, want 1",
@@ -396,8 +396,8 @@ static void surface_normal_after_vertices(void)
         /* The same with bgnpolygon: v3f x 4, n3f, endpolygon. */
         current_normal(0, 0, 1);
         bgnpolygon();
-        light_square_vertices(0);
-        light_nrm(0.6, 0, 0.8);
+        lt_square_vertices(0);
+        lt_nrm(0.6, 0, 0.8);
         endpolygon();
         n = fx_distinct(9, 9, 22, 22, &v);
         CHECK(n == 1, "%s: %d colours in the bgnpolygon polygon, want 1",
@@ -423,16 +423,16 @@ static void surface_normal_after_vertices(void)
 static void surface_normal_after_vertices_local_light(void)
 {
     unsigned after[16][16];
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     long differ = 0;
-    light_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
-         LIGHT_DEF(POSITION, -2, -2, 1, 1));
+    lt_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
+            LIGHT_DEF(POSITION, -2, -2, 1, 1));
     shademodel(GOURAUD);
     czclear(0xff000000UL, getgdesc(GD_ZMAX));
     current_normal(0, 0.6, 0.8);
     bgnpolygon();
-    light_square_vertices(0);
-    light_nrm(0, 0, 1);
+    lt_square_vertices(0);
+    lt_nrm(0, 0, 1);
     endpolygon();
     for (int y = 0; y < 16; y++)
         for (int x = 0; x < 16; x++)
@@ -443,14 +443,14 @@ static void surface_normal_after_vertices_local_light(void)
           "far corner %#x, want about 1/sqrt(33)", after[15][15]);
     czclear(0xff000000UL, getgdesc(GD_ZMAX));
     bgnpolygon();
-    light_nrm(0, 0, 1);
-    light_vtx(-2, -2, 0);
-    light_nrm(0, 0, 1);
-    light_vtx(2, -2, 0);
-    light_nrm(0, 0, 1);
-    light_vtx(2, 2, 0);
-    light_nrm(0, 0, 1);
-    light_vtx(-2, 2, 0);
+    lt_nrm(0, 0, 1);
+    lt_vtx(-2, -2, 0);
+    lt_nrm(0, 0, 1);
+    lt_vtx(2, -2, 0);
+    lt_nrm(0, 0, 1);
+    lt_vtx(2, 2, 0);
+    lt_nrm(0, 0, 1);
+    lt_vtx(-2, 2, 0);
     endpolygon();
     for (int y = 0; y < 16; y++)
         for (int x = 0; x < 16; x++)
@@ -464,7 +464,7 @@ static void surface_normal_after_vertices_local_light(void)
 static void vertex_normal_polygon(const double p[4][2], const double n[4][3])
 {
     for (int i = 0; i < 4; i++) {
-        light_nrm(n[i][0], n[i][1], n[i][2]);
+        lt_nrm(n[i][0], n[i][1], n[i][2]);
         if (i == 0)
             pmv((Coord)p[i][0], (Coord)p[i][1], 0);
         else
@@ -482,11 +482,11 @@ static void vertex_normal_polygon_unchanged(void)
     const double p[4][2] = { { -3.5, -3.5 }, { 3.5, -3.5 }, { 3.5, 3.5 },
                              { -3.5, 3.5 } };
     const int corner[4][2] = { { 2, 2 }, { 29, 2 }, { 29, 29 }, { 2, 29 } };
-    long gid = light_lit_window();
+    long gid = lt_lit_window();
     unsigned v;
     int distinct;
-    light_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
-         LIGHT_DEF(POSITION, 0, 0, 1, 0));
+    lt_bind(BARE_MATERIAL(DIFFUSE, 1, 1, 1), DARK_LMODEL(),
+            LIGHT_DEF(POSITION, 0, 0, 1, 0));
     shademodel(GOURAUD);
     vertex_normal_polygon(p, n);
     /* Each corner pixel (centre 1/8 unit in from the vertex) is within a

@@ -80,7 +80,7 @@ static void check_outward(const irisgl_model *m)
 
 static void convex_cube_normals_point_outward(void)
 {
-    irisgl_model *m = model_ship(model_cube_ship, 1e-4, 180);
+    irisgl_model *m = md_ship(md_cube_ship, 1e-4, 180);
 
     if (!m)
         return;
@@ -97,7 +97,7 @@ static void convex_bipyramid_normals_point_outward(void)
     irisgl_model *m;
     int i, n = 16;
 
-    model_add(&t, "inside\n0.4 -0.3 0.2\n");
+    md_add(&t, "inside\n0.4 -0.3 0.2\n");
     for (i = 0; i < n; i++) {
         double a = 2 * PI * i / n, b = 2 * PI * (i + 1) / n;
         double v[3][3] = {{0, 3, 0}, {2 * cos(a), 0, 2 * sin(a)},
@@ -110,10 +110,10 @@ static void convex_bipyramid_normals_point_outward(void)
             memcpy(v[1], v[2], sizeof tmp);
             memcpy(v[2], tmp, sizeof tmp);
         }
-        model_add_poly(&t, i % 3 ? "vnorm" : "snorm", 3, v);
-        model_add_poly(&t, "snorm", 3, w);
+        md_add_poly(&t, i % 3 ? "vnorm" : "snorm", 3, v);
+        md_add_poly(&t, "snorm", 3, w);
     }
-    m = model_ship(t.s, 1e-4, 180);
+    m = md_ship(t.s, 1e-4, 180);
     if (m) {
         CHECK(m->npolygons == 32, "%zu polygons", m->npolygons);
         check_outward(m);
@@ -125,9 +125,9 @@ static void convex_bipyramid_normals_point_outward(void)
 /* The seed's cross product of the first two edges is zero here. */
 static void newell_handles_collinear_first_vertices(void)
 {
-    irisgl_model *m = model_ship("Inside-pt\n1 1 -1\n"
-                           "snorm\n5\n0 0 0\n1 0 0\n2 0 0\n2 2 0\n0 2 0\n",
-                           1e-4, 180);
+    irisgl_model *m = md_ship("Inside-pt\n1 1 -1\n"
+                              "snorm\n5\n0 0 0\n1 0 0\n2 0 0\n2 2 0\n0 2 0\n",
+                              1e-4, 180);
 
     if (!m)
         return;
@@ -159,15 +159,15 @@ static void check_split_cylinder(const irisgl_model *m, double tol)
 
 static void cylinder_split_by_area_gives_expected_averages(void)
 {
-    char *text = model_cylinder(1);
-    irisgl_model *m = model_ship(text, 1e-4, 180), *back = NULL;
+    char *text = md_cylinder(1);
+    irisgl_model *m = md_ship(text, 1e-4, 180), *back = NULL;
     char *obj, err[256];
 
     if (m) {
         check_split_cylinder(m, 1e-4);
         /* and the same within 1e-4 after the object data round trip */
-        obj = model_objdata_text(m);
-        CHECK(model_parse(OBJ, obj, &back, NULL, err, sizeof err) == 0, "%s", err);
+        obj = md_objdata_text(m);
+        CHECK(md_parse(OBJ, obj, &back, NULL, err, sizeof err) == 0, "%s", err);
         if (back)
             check_split_cylinder(back, 1e-4);
         irisgl_model_free(back);
@@ -180,8 +180,8 @@ static void cylinder_split_by_area_gives_expected_averages(void)
 /* One Area: the rim vertices average two sides and the cap. */
 static void cylinder_in_one_area_averages_caps_too(void)
 {
-    char *text = model_cylinder(0);
-    irisgl_model *m = model_ship(text, 1e-4, 180);
+    char *text = md_cylinder(0);
+    irisgl_model *m = md_ship(text, 1e-4, 180);
     size_t j;
 
     if (m) {
@@ -205,8 +205,8 @@ static void cylinder_in_one_area_averages_caps_too(void)
  * sides smooth and the rim sharp, exactly like the Area split. */
 static void crease_angle_splits_like_areas(void)
 {
-    char *text = model_cylinder(0);
-    irisgl_model *m = model_ship(text, 1e-4, 45);
+    char *text = md_cylinder(0);
+    irisgl_model *m = md_ship(text, 1e-4, 45);
     size_t i, j;
 
     if (m) {
@@ -214,7 +214,7 @@ static void crease_angle_splits_like_areas(void)
         irisgl_model_free(m);
     }
     /* below 30 degrees even the sides are faceted */
-    m = model_ship(text, 1e-4, 29);
+    m = md_ship(text, 1e-4, 29);
     if (m) {
         for (i = 0; i < CYL_N; i++)
             for (j = 0; j < 4; j++)
@@ -229,7 +229,7 @@ static void crease_angle_splits_like_areas(void)
 /* A face exactly at the crease angle counts; just beyond it does not. */
 static void crease_angle_is_inclusive(void)
 {
-    irisgl_model *m = model_ship(model_cube_ship, 1e-4, 90);
+    irisgl_model *m = md_ship(md_cube_ship, 1e-4, 90);
     const irisgl_polygon *p;
 
     if (!m)
@@ -239,7 +239,7 @@ static void crease_angle_is_inclusive(void)
     p = &m->polygons[2];
     check_vec(m->vertices[p->first].normal, -1, -1, -1, 1e-6, "corner, 90");
     irisgl_model_free(m);
-    m = model_ship(model_cube_ship, 1e-4, 89.9);
+    m = md_ship(md_cube_ship, 1e-4, 89.9);
     if (!m)
         return;
     p = &m->polygons[2];
@@ -260,11 +260,11 @@ static void crease_angle_is_relative_to_own_face(void)
     double right[4][3] = {{0, 0, 1}, {-c, -s, 1}, {-c, -s, 0}, {0, 0, 0}};
 
     /* normals: mid (0,1,0); left/right tilted 40 degrees each way */
-    model_add(&t, "Inside-pt\n0 -5 0.5\n");
-    model_add_poly(&t, "vnorm", 4, mid);
-    model_add_poly(&t, "vnorm", 4, left);
-    model_add_poly(&t, "vnorm", 4, right);
-    m = model_ship(t.s, 1e-4, 50);
+    md_add(&t, "Inside-pt\n0 -5 0.5\n");
+    md_add_poly(&t, "vnorm", 4, mid);
+    md_add_poly(&t, "vnorm", 4, left);
+    md_add_poly(&t, "vnorm", 4, right);
+    m = md_ship(t.s, 1e-4, 50);
     if (m) {
         const irisgl_vertex *v0 = &m->vertices[m->polygons[0].first];
         const irisgl_polygon *l = &m->polygons[1];
@@ -296,15 +296,15 @@ static char *fold(double off)
     double a[4][3] = {{-1, 0, 0}, {0, 0, 0}, {0, 0, 1}, {-1, 0, 1}};
     double b[4][3] = {{off, off, 0}, {1, 1, 0}, {1, 1, 1}, {off, off, 1}};
 
-    model_add(&t, "Inside-pt\n0 -1 0.5\nArea\n");
-    model_add_poly(&t, "vnorm", 4, a);
-    model_add_poly(&t, "vnorm", 4, b);
+    md_add(&t, "Inside-pt\n0 -1 0.5\nArea\n");
+    md_add_poly(&t, "vnorm", 4, a);
+    md_add_poly(&t, "vnorm", 4, b);
     return t.s;
 }
 
 static int fold_is_smooth(const char *text, double tol)
 {
-    irisgl_model *m = model_ship(text, tol, 180);
+    irisgl_model *m = md_ship(text, tol, 180);
     int smooth;
 
     if (!m)
@@ -345,14 +345,14 @@ static void huge_coordinates_are_handled(void)
     struct text t = {0};
     irisgl_model *m;
 
-    model_add(&t, "Inside-pt\n1e30 -1e30 0\n"
+    md_add(&t, "Inside-pt\n1e30 -1e30 0\n"
             "vnorm\n3\n1e30 0 0\n-1e30 0 0\n0 0 1e30\n");
-    m = model_ship(t.s, 1e-4, 180);
+    m = md_ship(t.s, 1e-4, 180);
     if (m) {
         CHECK(isfinite(m->vertices[0].normal[1]), "finite normal");
         irisgl_model_free(m);
     }
-    m = model_ship(text, 1e-310, 180);     /* x / cell overflows to inf */
+    m = md_ship(text, 1e-310, 180);     /* x / cell overflows to inf */
     if (m)
         irisgl_model_free(m);
     free(text);
@@ -368,13 +368,13 @@ static void hundred_thousand_polygons_are_fast(void)
     double secs;
     int i, j, n = 250;      /* 250 x 400 = 100000 quads */
 
-    model_add(&t, "Inside-pt\n0 -10 0\nArea\n");
+    md_add(&t, "Inside-pt\n0 -10 0\nArea\n");
     for (i = 0; i < n; i++)
         for (j = 0; j < 400; j++)
-            model_add(&t, "vnorm\n4\n%d 0 %d\n%d 0 %d\n%d 0 %d\n%d 0 %d\n", i, j,
-                i, j + 1, i + 1, j + 1, i + 1, j);
+            md_add(&t, "vnorm\n4\n%d 0 %d\n%d 0 %d\n%d 0 %d\n%d 0 %d\n", i, j,
+                   i, j + 1, i + 1, j + 1, i + 1, j);
     start = clock();
-    m = model_ship(t.s, 1e-4, 180);
+    m = md_ship(t.s, 1e-4, 180);
     secs = (double)(clock() - start) / CLOCKS_PER_SEC;
     if (m) {
         CHECK(m->npolygons == 100000, "%zu polygons", m->npolygons);

@@ -67,13 +67,13 @@ static void objmaker_thesis_order_reproduces_figure_4_4(void)
     irisgl_model *m = NULL;
     char err[256], *c;
 
-    model_parse(OBJ, figure_4_4, &m, NULL, err, sizeof err);
+    md_parse(OBJ, figure_4_4, &m, NULL, err, sizeof err);
     if (!m) {
         test_fail(__FILE__, __LINE__, "%s", err);
         return;
     }
     o.thesis_order = 1;
-    c = model_objmaker_text(m, NULL, &o, err, sizeof err);
+    c = md_objmaker_text(m, NULL, &o, err, sizeof err);
     CHECK(c && strstr(c, figure_4_4_body), "Figure 4.4 not reproduced:\n%s",
           c ? c : err);
     CHECK(c && strstr(c, "\nvoid buildship()\n{\n/* HULL */"),
@@ -90,12 +90,12 @@ static void objmaker_puts_surface_normal_first_by_default(void)
     irisgl_model *m = NULL;
     char err[256], *c;
 
-    model_parse(OBJ, figure_4_4, &m, NULL, err, sizeof err);
+    md_parse(OBJ, figure_4_4, &m, NULL, err, sizeof err);
     if (!m)
         return;
     o.function = "build_ffg7";
     o.prototypes = 1;
-    c = model_objmaker_text(m, NULL, &o, err, sizeof err);
+    c = md_objmaker_text(m, NULL, &o, err, sizeof err);
     CHECK(c && strstr(c, "/* AFT OF HULL */\n"
                          "xyznormal(-0.8321,-0.5547,0.0000);\n"
                          "pmv(-70.00, 3.00, -7.00);\n"),
@@ -114,13 +114,13 @@ static void objmaker_binds_and_defines_used_materials(void)
     irisgl_model *m = NULL;
     char err[256], *c;
 
-    model_parse(MATS, model_sample_lib, NULL, &lib, err, sizeof err);
-    model_parse(OBJ, "Material\nGlass\nMaterial\nglass\n", &m, NULL, err,
-          sizeof err);
+    md_parse(MATS, md_sample_lib, NULL, &lib, err, sizeof err);
+    md_parse(OBJ, "Material\nGlass\nMaterial\nglass\n", &m, NULL, err,
+             sizeof err);
     if (!lib || !m) {
         test_fail(__FILE__, __LINE__, "setup: %s", err);
     } else {
-        c = model_objmaker_text(m, lib, NULL, err, sizeof err);
+        c = md_objmaker_text(m, lib, NULL, err, sizeof err);
         CHECK(c && strstr(c, "lmbind(MATERIAL, 2);\nlmbind(MATERIAL, 2);\n"),
               "lmbind");
         CHECK(c && strstr(c, "lmdef(DEFMATERIAL, 2, 21, m2);") &&
@@ -142,22 +142,22 @@ static void objmaker_rejects_unknown_material_and_bad_names(void)
     irisgl_model *m = NULL;
     char err[256], *c;
 
-    model_parse(MATS, model_sample_lib, NULL, &lib, err, sizeof err);
-    model_parse(OBJ, "#\n\nMaterial\nunobtainium\n", &m, NULL, err, sizeof err);
+    md_parse(MATS, md_sample_lib, NULL, &lib, err, sizeof err);
+    md_parse(OBJ, "#\n\nMaterial\nunobtainium\n", &m, NULL, err, sizeof err);
     if (!lib || !m) {
         test_fail(__FILE__, __LINE__, "setup: %s", err);
     } else {
-        c = model_objmaker_text(m, lib, NULL, err, sizeof err);
+        c = md_objmaker_text(m, lib, NULL, err, sizeof err);
         CHECK(!c && strcmp(err, "t.obj:3: unknown material 'unobtainium'") ==
                         0,
               "got '%s'", err);
         free(c);
         o.function = "int";
-        c = model_objmaker_text(m, lib, &o, err, sizeof err);
+        c = md_objmaker_text(m, lib, &o, err, sizeof err);
         CHECK(!c && strstr(err, "not a usable C function name"), "int");
         free(c);
         o.function = "9ship";
-        c = model_objmaker_text(m, lib, &o, err, sizeof err);
+        c = md_objmaker_text(m, lib, &o, err, sizeof err);
         CHECK(!c, "9ship accepted");
         free(c);
     }
@@ -172,11 +172,11 @@ static void objmaker_comments_are_always_safe(void)
     irisgl_model *m = NULL;
     char err[256], *c;
 
-    model_parse(OBJ, "#/* ok */\n#!/* scan */ junk */ x\n#what?\?/\n#plain text\n",
-          &m, NULL, err, sizeof err);
+    md_parse(OBJ, "#/* ok */\n#!/* scan */ junk */ x\n#what?\?/\n#plain text\n",
+             &m, NULL, err, sizeof err);
     if (!m)
         return;
-    c = model_objmaker_text(m, NULL, NULL, err, sizeof err);
+    c = md_objmaker_text(m, NULL, NULL, err, sizeof err);
     CHECK(c && strstr(c, "\n/* ok */\n"), "verbatim comment");
     CHECK(c && strstr(c, "\n/* !/ * scan * / junk * / x */\n"),
           "wrapped comment:\n%s", c ? c : err);
@@ -188,12 +188,12 @@ static void objmaker_comments_are_always_safe(void)
 
 static void objmaker_output_is_deterministic(void)
 {
-    char *text = model_cylinder(1), *a, *b, err[256];
-    irisgl_model *m = model_ship(text, 1e-4, 180);
+    char *text = md_cylinder(1), *a, *b, err[256];
+    irisgl_model *m = md_ship(text, 1e-4, 180);
 
     if (m) {
-        a = model_objmaker_text(m, NULL, NULL, err, sizeof err);
-        b = model_objmaker_text(m, NULL, NULL, err, sizeof err);
+        a = md_objmaker_text(m, NULL, NULL, err, sizeof err);
+        b = md_objmaker_text(m, NULL, NULL, err, sizeof err);
         CHECK(a && b && strcmp(a, b) == 0, "two runs differ");
         free(a);
         free(b);

@@ -37,10 +37,10 @@ static void keywords_are_whole_words_any_case(void)
     for (i = 0; i < sizeof inside / sizeof inside[0]; i++) {
         struct text t = {0};
         irisgl_model *m;
-        model_add(&t, "%s\n0 0 -1\nAREA\nMATERIAL\nhaze_grey\nVNorm\n3\n"
+        md_add(&t, "%s\n0 0 -1\nAREA\nMATERIAL\nhaze_grey\nVNorm\n3\n"
                 "0 0 0\n1 0 0\n0 1 0\nSNORM\n3\n0 0 0\n0 1 0\n1 0 0\n",
-            inside[i]);
-        m = model_ship(t.s, 1e-4, 180);
+               inside[i]);
+        m = md_ship(t.s, 1e-4, 180);
         CHECK(m && m->npolygons == 2, "'%s' not accepted", inside[i]);
         irisgl_model_free(m);
         free(t.s);
@@ -50,18 +50,18 @@ static void keywords_are_whole_words_any_case(void)
 /* The seed stopped at any line starting with h: haze_grey, hull. */
 static void h_words_do_not_halt(void)
 {
-    irisgl_model *m = model_ship("Inside-pt\n0 0 -1\nMaterial\nhaze_grey\n"
-                           "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
-                           "Material\nhull_red\n"
-                           "snorm\n3\n0 0 0\n0 1 0\n-1 0 0\n",
-                           1e-4, 180);
+    irisgl_model *m = md_ship("Inside-pt\n0 0 -1\nMaterial\nhaze_grey\n"
+                              "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
+                              "Material\nhull_red\n"
+                              "snorm\n3\n0 0 0\n0 1 0\n-1 0 0\n",
+                              1e-4, 180);
     char err[256];
     irisgl_model *bad = NULL;
 
     CHECK(m && m->npolygons == 2, "stopped early");
     irisgl_model_free(m);
-    CHECK(model_parse(SHIP, "Inside-pt\n0 0 -1\nhull\n", &bad, NULL, err,
-                sizeof err) < 0 &&
+    CHECK(md_parse(SHIP, "Inside-pt\n0 0 -1\nhull\n", &bad, NULL, err,
+                   sizeof err) < 0 &&
               strstr(err, "t.ship:3: unknown command 'hull'"),
           "got: %s", err);
     irisgl_model_free(bad);
@@ -69,12 +69,12 @@ static void h_words_do_not_halt(void)
 
 static void halt_ends_input(void)
 {
-    irisgl_model *m = model_ship("Inside-pt\n0 0 -1\n"
-                           "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
-                           "  HALT  \n"
-                           "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
-                           "garbage \x01\x02 nan 99999999999\n",
-                           1e-4, 180);
+    irisgl_model *m = md_ship("Inside-pt\n0 0 -1\n"
+                              "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
+                              "  HALT  \n"
+                              "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
+                              "garbage \x01\x02 nan 99999999999\n",
+                              1e-4, 180);
 
     CHECK(m && m->npolygons == 1, "Halt did not stop the input");
     irisgl_model_free(m);
@@ -92,7 +92,7 @@ static void unknown_words_are_not_keywords(void)
         snprintf(text, sizeof text, "Inside-pt\n0 0 -1\n%s\n", words[i]);
         snprintf(want, sizeof want, "t.ship:3: unknown command '%s'",
                  words[i]);
-        CHECK(model_parse(SHIP, text, &m, NULL, err, sizeof err) < 0 &&
+        CHECK(md_parse(SHIP, text, &m, NULL, err, sizeof err) < 0 &&
                   strcmp(err, want) == 0,
               "%s: got '%s'", words[i], err);
         irisgl_model_free(m);
@@ -110,13 +110,13 @@ static void comments_pass_through_unchanged(void)
     irisgl_model *m;
     size_t i;
 
-    model_add(&t, "%s\nInside-pt\n0 0 -1\n%s\nsnorm\n3\n0 0 0\n%s\n1 0 0\n"
+    md_add(&t, "%s\nInside-pt\n0 0 -1\n%s\nsnorm\n3\n0 0 0\n%s\n1 0 0\n"
             "0 1 0\n", lines[0], lines[1], lines[2]);
     for (i = 3; i < sizeof lines / sizeof lines[0]; i++)
-        model_add(&t, "%s\n", lines[i]);
-    m = model_ship(t.s, 1e-4, 180);
+        md_add(&t, "%s\n", lines[i]);
+    m = md_ship(t.s, 1e-4, 180);
     if (m) {
-        char *out = model_objdata_text(m), *p = out;
+        char *out = md_objdata_text(m), *p = out;
         for (i = 0; i < sizeof lines / sizeof lines[0]; i++) {
             char want[128];
             snprintf(want, sizeof want, "%s\n", lines[i]);
@@ -134,13 +134,13 @@ static void comments_pass_through_unchanged(void)
 
 static void material_lines_are_preserved(void)
 {
-    irisgl_model *m = model_ship("Inside-pt\n0 0 -1\nMaterial\nhaze_grey\n"
-                           "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
-                           "material\n  Dark_Grey  \nMaterial\nwhite\n",
-                           1e-4, 180);
+    irisgl_model *m = md_ship("Inside-pt\n0 0 -1\nMaterial\nhaze_grey\n"
+                              "snorm\n3\n0 0 0\n1 0 0\n0 1 0\n"
+                              "material\n  Dark_Grey  \nMaterial\nwhite\n",
+                              1e-4, 180);
 
     if (m) {
-        char *out = model_objdata_text(m);
+        char *out = md_objdata_text(m);
         const char *a = strstr(out, "Material\nhaze_grey\nsnorm\n");
         const char *b = strstr(out, "Material\nDark_Grey\nMaterial\nwhite\n");
         CHECK(a && b && a < b, "got:\n%s", out);
@@ -156,16 +156,16 @@ static void material_lines_are_preserved(void)
 /* Object data written and read back is the same model. */
 static void objdata_round_trip(void)
 {
-    char *text = model_cylinder(1), *out1, *out2, err[256];
-    irisgl_model *m = model_ship(text, 1e-4, 180), *back = NULL;
+    char *text = md_cylinder(1), *out1, *out2, err[256];
+    irisgl_model *m = md_ship(text, 1e-4, 180), *back = NULL;
     size_t i, k;
 
     if (!m) {
         free(text);
         return;
     }
-    out1 = model_objdata_text(m);
-    CHECK(model_parse(OBJ, out1, &back, NULL, err, sizeof err) == 0, "%s", err);
+    out1 = md_objdata_text(m);
+    CHECK(md_parse(OBJ, out1, &back, NULL, err, sizeof err) == 0, "%s", err);
     if (back) {
         CHECK(back->npolygons == m->npolygons &&
                   back->nvertices == m->nvertices &&
@@ -179,7 +179,7 @@ static void objdata_round_trip(void)
                            m->vertices[i].normal[k]) <= 5e-5,
                       "normal %zu changed", i);
             }
-        out2 = model_objdata_text(back);
+        out2 = md_objdata_text(back);
         CHECK(strcmp(out1, out2) == 0, "second write differs");
         free(out2);
     }
@@ -401,11 +401,11 @@ static int fuzz_one(enum fmt f, const char *data, size_t len)
         if (rc == 0)
             rc = irisgl_model_compute_normals(m, 1e-4, 40, err, sizeof err);
         if (rc == 0)
-            free(model_objdata_text(m));
+            free(md_objdata_text(m));
     } else if (f == OBJ) {
         rc = irisgl_objdata_read(fp, names[f], &m, err, sizeof err);
         if (rc == 0) {
-            char *c = model_objmaker_text(m, NULL, NULL, err, sizeof err);
+            char *c = md_objmaker_text(m, NULL, NULL, err, sizeof err);
             free(c);
         }
     } else {
@@ -487,17 +487,17 @@ static void fuzz_text(enum fmt f, const char *seed, int rounds)
 /* IRISGL_FUZZ=N multiplies the rounds for a longer run by hand. */
 static void fuzzed_inputs_never_crash(void)
 {
-    char *cyl = model_cylinder(1);
-    irisgl_model *m = model_ship(cyl, 1e-4, 180);
-    char *obj = m ? model_objdata_text(m) : NULL;
+    char *cyl = md_cylinder(1);
+    irisgl_model *m = md_ship(cyl, 1e-4, 180);
+    char *obj = m ? md_objdata_text(m) : NULL;
     const char *env = getenv("IRISGL_FUZZ");
     int k = env && atoi(env) > 0 ? atoi(env) : 1;
 
-    fuzz_text(SHIP, model_cube_ship, 3000 * k);
+    fuzz_text(SHIP, md_cube_ship, 3000 * k);
     fuzz_text(SHIP, cyl, 1500 * k);
     if (obj)
         fuzz_text(OBJ, obj, 1500 * k);
-    fuzz_text(MATS, model_sample_lib, 3000 * k);
+    fuzz_text(MATS, md_sample_lib, 3000 * k);
     free(obj);
     irisgl_model_free(m);
     free(cyl);
@@ -512,7 +512,7 @@ static void matlib_reads_and_finds_case_insensitively(void)
     char err[256];
     int n;
 
-    CHECK(model_parse(MATS, model_sample_lib, NULL, &lib, err, sizeof err) == 0, "%s",
+    CHECK(md_parse(MATS, md_sample_lib, NULL, &lib, err, sizeof err) == 0, "%s",
           err);
     if (!lib)
         return;
@@ -540,9 +540,9 @@ static void bind_materials_reports_unknown_names(void)
     irisgl_model *m = NULL;
     char err[256];
 
-    model_parse(MATS, model_sample_lib, NULL, &lib, err, sizeof err);
-    model_parse(OBJ, "Material\nGLASS\n# x\nMaterial\nchartreuse\n", &m, NULL, err,
-          sizeof err);
+    md_parse(MATS, md_sample_lib, NULL, &lib, err, sizeof err);
+    md_parse(OBJ, "Material\nGLASS\n# x\nMaterial\nchartreuse\n", &m, NULL, err,
+             sizeof err);
     if (!lib || !m) {
         test_fail(__FILE__, __LINE__, "setup: %s", err);
     } else {
@@ -568,10 +568,10 @@ static void numbers_ignore_the_locale(void)
     for (i = 0; i < sizeof names / sizeof names[0] && !got; i++)
         got = setlocale(LC_NUMERIC, names[i]);
     test_note("locale: %s", got ? got : "(none available)");
-    m = model_ship("Inside-pt\n0.5 0.5 -1.5\nsnorm\n3\n0.5 0 0\n1.5 0 0\n0 1.5 0\n",
-             1e-4, 180);
+    m = md_ship("Inside-pt\n0.5 0.5 -1.5\nsnorm\n3\n0.5 0 0\n1.5 0 0\n0 1.5 0\n",
+                1e-4, 180);
     if (m) {
-        char *out = model_objdata_text(m);
+        char *out = md_objdata_text(m);
         CHECK(m->vertices[1].pos[0] == 1.5f, "1.5 read as %g",
               m->vertices[1].pos[0]);
         CHECK(strstr(out, "1.50") != NULL, "written:\n%s", out);

@@ -32,21 +32,21 @@ static void fill_rule_edges_on_centres(void)
     const double sq_cw[8] = { 2, 2, 2, 6, 6, 6, 6, 2 };
     long gid = fx_window(16, 16, 0);
     fx_count_begin();
-    raster_polygon_user(sq, 4);
-    CHECK(raster_only_rect(2, 5, 2, 5, "ccw square") == 0,
+    rt_polygon_user(sq, 4);
+    CHECK(rt_only_rect(2, 5, 2, 5, "ccw square") == 0,
           "square on centres: want exactly pixels 2..5 x 2..5");
     CHECK(fx_red(2, 2) == 1 && fx_red(6, 6) == 0 && fx_red(6, 2) == 0 &&
           fx_red(2, 6) == 0, "corner pixels: bottom-left in, others out");
     fx_count_begin();
-    raster_polygon_user(sq_cw, 4);
-    CHECK(raster_only_rect(2, 5, 2, 5, "cw square") == 0,
+    rt_polygon_user(sq_cw, 4);
+    CHECK(rt_only_rect(2, 5, 2, 5, "cw square") == 0,
           "the rule must not depend on the orientation");
     /* The same through the internal rasterizer. */
     {
         fx_target pt;
         int32_t X[4], Y[4];
         fx_target_init(&pt, 16, 16);
-        raster_user_to_fixed(sq, 4, X, Y);
+        rt_user_to_fixed(sq, 4, X, Y);
         fx_fill(&pt, X, Y, 4, 0);
         CHECK(fx_count(&pt, 2, 2) == 1 && fx_count(&pt, 5, 5) == 1 &&
               fx_count(&pt, 6, 5) == 0 && fx_count(&pt, 5, 6) == 0,
@@ -73,27 +73,27 @@ static void fill_rule_vertex_on_centre(void)
     /* Apex down on the centre of (5,1): the span there is empty, out. */
     const double down[6] = { 5, 1, 9, 9, 1, 9 };
     fx_count_begin();
-    raster_polygon_user(up, 3);
+    rt_polygon_user(up, 3);
     for (int x = 0; x < 16; x++)
         CHECK(fx_red(x, 1) == (x >= 1 && x <= 8), "apex up: row 1 pixel %d",
               x);
     CHECK(fx_red(5, 9) == 0, "apex up: the apex pixel is on the top: out");
     CHECK(fx_red(5, 8) == 1, "apex up: the pixel below the apex is in");
-    raster_user_to_fixed(up, 3, X, Y);
+    rt_user_to_fixed(up, 3, X, Y);
     CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex up") == 0, "apex up vs reference");
 
     fx_count_begin();
-    raster_polygon_user(left, 3);
+    rt_polygon_user(left, 3);
     CHECK(fx_red(2, 5) == 1, "apex left on a centre: in");
     CHECK(fx_red(1, 5) == 0, "left of the apex: out");
     CHECK(fx_red(8, 5) == 0 && fx_red(7, 5) == 1,
           "the vertical right edge on centres x=8: out, x=7 in");
-    raster_user_to_fixed(left, 3, X, Y);
+    rt_user_to_fixed(left, 3, X, Y);
     CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex left") == 0,
           "apex left vs reference");
 
     fx_count_begin();
-    raster_polygon_user(right, 3);
+    rt_polygon_user(right, 3);
     CHECK(fx_red(8, 5) == 0, "apex right on a centre: out");
     CHECK(fx_red(7, 5) == 1, "next to the apex: in");
     CHECK(fx_red(2, 5) == 1 && fx_red(2, 2) == 1 && fx_red(2, 9) == 0,
@@ -102,17 +102,17 @@ static void fill_rule_vertex_on_centre(void)
      * at x=2, the span is empty (the sample moved by (eps, eps^2) leaves
      * the wedge). */
     CHECK(fx_red(2, 1) == 0, "bottom corner on a centre: out");
-    raster_user_to_fixed(right, 3, X, Y);
+    rt_user_to_fixed(right, 3, X, Y);
     CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex right") == 0,
           "apex right vs reference");
 
     fx_count_begin();
-    raster_polygon_user(down, 3);
+    rt_polygon_user(down, 3);
     CHECK(fx_red(5, 1) == 0, "apex down on a centre: the span is empty");
     CHECK(fx_red(5, 2) == 1, "just above the apex: in");
     CHECK(fx_red(5, 9) == 0 && fx_red(4, 8) == 1,
           "the top edge on row 9's centres: out");
-    raster_user_to_fixed(down, 3, X, Y);
+    rt_user_to_fixed(down, 3, X, Y);
     CHECK(fx_window_vs_ref(X, Y, 3, 0, "apex down") == 0,
           "apex down vs reference");
     fx_count_end();
@@ -134,19 +134,20 @@ static void fill_rule_horizontal_vertical_edges(void)
     const double d[8] = { 3 - e, 3 - e, 8 - e, 3 - e, 8 - e, 8 - e, 3 - e,
                           8 - e };
     fx_count_begin();
-    raster_polygon_user(a, 4);
-    CHECK(raster_only_rect(1, 6, 2, 5, "edges on centres") == 0, "edges on centres");
+    rt_polygon_user(a, 4);
+    CHECK(rt_only_rect(1, 6, 2, 5, "edges on centres") == 0,
+          "edges on centres");
     fx_count_begin();
-    raster_polygon_user(b, 4);
-    CHECK(raster_only_rect(1, 4, 1, 3, "edges between centres") == 0,
+    rt_polygon_user(b, 4);
+    CHECK(rt_only_rect(1, 4, 1, 3, "edges between centres") == 0,
           "edges between centres");
     fx_count_begin();
-    raster_polygon_user(c, 4);
-    CHECK(raster_only_rect(4, 8, 4, 8, "edges just past centres") == 0,
+    rt_polygon_user(c, 4);
+    CHECK(rt_only_rect(4, 8, 4, 8, "edges just past centres") == 0,
           "edges 1/256 past the centres");
     fx_count_begin();
-    raster_polygon_user(d, 4);
-    CHECK(raster_only_rect(3, 7, 3, 7, "edges just before centres") == 0,
+    rt_polygon_user(d, 4);
+    CHECK(rt_only_rect(3, 7, 3, 7, "edges just before centres") == 0,
           "edges 1/256 before the centres");
     fx_count_end();
     winclose(gid);
@@ -162,14 +163,14 @@ static void fill_rule_slivers(void)
     /* A horizontal one, 1 px tall, its bottom on row 4's centres. */
     const double s3[8] = { 0, 4, 25, 4, 25, 5, 0, 5 };
     fx_count_begin();
-    raster_polygon_user(s1, 4);
-    CHECK(raster_only_rect(3, 3, 0, 19, "sliver") == 0, "0.8 px sliver: column 3");
+    rt_polygon_user(s1, 4);
+    CHECK(rt_only_rect(3, 3, 0, 19, "sliver") == 0, "0.8 px sliver: column 3");
     fx_count_begin();
-    raster_polygon_user(s2, 4);
+    rt_polygon_user(s2, 4);
     CHECK(fx_drawn() == 0, "0.3 px sliver between centres draws nothing");
     fx_count_begin();
-    raster_polygon_user(s3, 4);
-    CHECK(raster_only_rect(0, 24, 4, 4, "1 px sliver") == 0,
+    rt_polygon_user(s3, 4);
+    CHECK(rt_only_rect(0, 24, 4, 4, "1 px sliver") == 0,
           "1 px tall sliver: exactly row 4");
     /* Two long thin triangles sharing their long edge: no pixel twice,
      * and together they cover what their union does. */
@@ -182,9 +183,9 @@ static void fill_rule_slivers(void)
                                t2[4], t2[5] };
         int32_t X[4], Y[4];
         fx_count_begin();
-        raster_polygon_user(t1, 3);
-        raster_polygon_user(t2, 3);
-        raster_user_to_fixed(un, 4, X, Y);
+        rt_polygon_user(t1, 3);
+        rt_polygon_user(t2, 3);
+        rt_user_to_fixed(un, 4, X, Y);
         CHECK(fx_window_vs_ref(X, Y, 4, 0, "two slivers") == 0,
               "two slivers sharing an edge = their union, once each");
     }
@@ -205,32 +206,32 @@ static void fill_rule_shared_diagonal(void)
     const double ll[6] = { 0, 0, 8, 0, 0, 8 };
     const double ur[6] = { 8, 0, 8, 8, 0, 8 };
     fx_count_begin();
-    raster_polygon_user(lr, 3);
-    raster_polygon_user(ul, 3);
-    CHECK(raster_only_rect(0, 7, 0, 7, "diagonal") == 0,
+    rt_polygon_user(lr, 3);
+    rt_polygon_user(ul, 3);
+    CHECK(rt_only_rect(0, 7, 0, 7, "diagonal") == 0,
           "two triangles sharing a diagonal: each pixel once");
     blendfunction(BF_ONE, BF_ZERO);
     cpack(0xff0000ff);
-    raster_polygon_user(lr, 3);
+    rt_polygon_user(lr, 3);
     cpack(0xff00ff00);
-    raster_polygon_user(ul, 3);
+    rt_polygon_user(ul, 3);
     for (int k = 0; k < 8; k++)
-        CHECK(raster_pixel(k, k) == 0xff0000ffu, "diagonal pixel (%d,%d) belongs to "
-              "the lower-right triangle: got %08x", k, k, raster_pixel(k, k));
+        CHECK(rt_pixel(k, k) == 0xff0000ffu, "diagonal pixel (%d,%d) belongs to "
+              "the lower-right triangle: got %08x", k, k, rt_pixel(k, k));
     fx_count_begin();
-    raster_polygon_user(ll, 3);
-    raster_polygon_user(ur, 3);
-    CHECK(raster_only_rect(0, 7, 0, 7, "anti-diagonal") == 0,
+    rt_polygon_user(ll, 3);
+    rt_polygon_user(ur, 3);
+    CHECK(rt_only_rect(0, 7, 0, 7, "anti-diagonal") == 0,
           "the other diagonal: each pixel once");
     blendfunction(BF_ONE, BF_ZERO);
     cpack(0xff0000ff);
-    raster_polygon_user(ll, 3);
+    rt_polygon_user(ll, 3);
     cpack(0xff00ff00);
-    raster_polygon_user(ur, 3);
+    rt_polygon_user(ur, 3);
     for (int k = 1; k < 8; k++)
-        CHECK(raster_pixel(k, 8 - k) == 0xff00ff00u, "anti-diagonal pixel (%d,%d) "
+        CHECK(rt_pixel(k, 8 - k) == 0xff00ff00u, "anti-diagonal pixel (%d,%d) "
               "belongs to the upper-right triangle: got %08x", k, 8 - k,
-              raster_pixel(k, 8 - k));
+              rt_pixel(k, 8 - k));
     fx_count_end();
     winclose(gid);
 }

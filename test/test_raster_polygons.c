@@ -39,7 +39,7 @@ static void concave_L_U_star(void)
     for (int i = 0; i < 16; i++)
         U[i] -= 0.5;
     fx_count_begin();
-    raster_polygon_user(L, 6);
+    rt_polygon_user(L, 6);
     CHECK(fx_drawn() == 51, "L shape: %ld pixels, want 10*3 + 3*7 = 51",
           fx_drawn());
     for (int y = 0; y < 32; y++)
@@ -49,7 +49,7 @@ static void concave_L_U_star(void)
             CHECK(fx_red(x, y) == want, "L: pixel (%d,%d)", x, y);
         }
     fx_count_begin();
-    raster_polygon_user(U, 8);
+    rt_polygon_user(U, 8);
     CHECK(fx_drawn() == 78, "U shape: %ld pixels, want 12*3 + 2*3*7 = 78",
           fx_drawn());
     CHECK(fx_red(8, 8) == 0 && fx_red(3, 8) == 1 && fx_red(12, 8) == 1,
@@ -62,8 +62,8 @@ static void concave_L_U_star(void)
         star[2 * i + 1] = fx_grid(16 + 14 * sin(a));
     }
     fx_count_begin();
-    raster_polygon_user(star, 5);
-    raster_user_to_fixed(star, 5, X, Y);
+    rt_polygon_user(star, 5);
+    rt_user_to_fixed(star, 5, X, Y);
     CHECK(fx_window_vs_ref(X, Y, 5, 0, "star") == 0, "star vs reference");
     CHECK(fx_red(16, 16) == 0 && fx_red(15, 17) == 0,
           "the star's centre is an even-odd hole");
@@ -86,7 +86,7 @@ static void concave_random_self_intersecting(void)
         xy[2 * i] = fx_grid(fx_uniform(&r, 0, S - 1));
         xy[2 * i + 1] = fx_grid(fx_uniform(&r, 0, S - 1));
     }
-    raster_user_to_fixed(xy, N, X, Y);
+    rt_user_to_fixed(xy, N, X, Y);
     fx_target_init(&pt, S, S);
     fx_fill(&pt, X, Y, N, 0);
     CHECK(fx_compare_ref(&pt, X, Y, N, 0, "random 400-gon") == 0,
@@ -96,7 +96,7 @@ static void concave_random_self_intersecting(void)
      * rounding would move edges by up to 1/512 px). */
     gid = fx_window(S, S, 0);
     fx_count_begin();
-    raster_polygon_user(xy, N);
+    rt_polygon_user(xy, N);
     CHECK(fx_window_vs_ref(X, Y, N, 0, "random 400-gon via API") == 0,
           "the same through the pipeline");
     fx_count_end();
@@ -117,8 +117,8 @@ static void circle_10000_vertices(void)
         xy[2 * i + 1] = fx_grid(50.1 + rad * sin(a));
     }
     fx_count_begin();
-    raster_polygon_user(xy, N);
-    raster_user_to_fixed(xy, N, X, Y);
+    rt_polygon_user(xy, N);
+    rt_user_to_fixed(xy, N, X, Y);
     CHECK(fx_window_vs_ref(X, Y, N, 0, "circle") == 0,
           "10,000-vertex circle vs reference");
     drawn = fx_drawn();
@@ -135,14 +135,14 @@ static void oldstyle_inclusive(void)
     long gid = fx_window(32, 32, 0);
     fx_count_begin();
     rectfi(0, 0, 9, 9);
-    CHECK(raster_only_rect(0, 9, 0, 9, "rectfi") == 0,
+    CHECK(rt_only_rect(0, 9, 0, 9, "rectfi") == 0,
           "rectfi(0,0,9,9) fills exactly 10x10 pixels");
     fx_count_begin();
     rectf(2.0f, 3.0f, 5.0f, 7.0f);
-    CHECK(raster_only_rect(2, 5, 3, 7, "rectf") == 0, "rectf(2,3,5,7): 4x5 pixels");
+    CHECK(rt_only_rect(2, 5, 3, 7, "rectf") == 0, "rectf(2,3,5,7): 4x5 pixels");
     fx_count_begin();
     rectfi(9, 9, 0, 0);
-    CHECK(raster_only_rect(0, 9, 0, 9, "rectfi reversed") == 0,
+    CHECK(rt_only_rect(0, 9, 0, 9, "rectfi reversed") == 0,
           "rectfi with the corners swapped: the same 10x10");
     fx_count_begin();
     pmv2i(2, 2);
@@ -150,7 +150,7 @@ static void oldstyle_inclusive(void)
     pdr2i(7, 7);
     pdr2i(2, 7);
     pclos();
-    CHECK(raster_only_rect(2, 7, 2, 7, "pmv square") == 0,
+    CHECK(rt_only_rect(2, 7, 2, 7, "pmv square") == 0,
           "pmv/pdr/pclos square (2,2)-(7,7): 6x6 pixels");
     {
         /* polf with a general triangle: every centre on or inside */
@@ -159,7 +159,7 @@ static void oldstyle_inclusive(void)
         int32_t X[3], Y[3];
         fx_count_begin();
         polf2i(3, tri);
-        raster_user_to_fixed(txy, 3, X, Y);
+        rt_user_to_fixed(txy, 3, X, Y);
         CHECK(fx_window_vs_ref(X, Y, 3, 1, "polf2i") == 0,
               "polf2i: inclusive coverage");
         CHECK(fx_red(20, 5) == 1 && fx_red(6, 18) == 1 && fx_red(1, 1) == 1,
@@ -168,11 +168,11 @@ static void oldstyle_inclusive(void)
     /* Degenerate old-style rectangles: the centres on the boundary. */
     fx_count_begin();
     rectfi(3, 3, 3, 3);
-    CHECK(raster_only_rect(3, 3, 3, 3, "point rect") == 0,
+    CHECK(rt_only_rect(3, 3, 3, 3, "point rect") == 0,
           "rectfi(3,3,3,3) draws pixel (3,3)");
     fx_count_begin();
     rectfi(2, 5, 8, 5);
-    CHECK(raster_only_rect(2, 8, 5, 5, "line rect") == 0,
+    CHECK(rt_only_rect(2, 8, 5, 5, "line rect") == 0,
           "rectfi(2,5,8,5) draws row 5, x 2..8");
     /* Adjacent old-style polygons may share pixels but leave no gap. */
     fx_count_overlaps_begin();
@@ -194,7 +194,7 @@ static void oldstyle_inclusive(void)
         pdr2i(5, 12);
         pdr2i(2, 12);
         pclos();
-        raster_user_to_fixed(Lxy, 6, X, Y);
+        rt_user_to_fixed(Lxy, 6, X, Y);
         CHECK(fx_window_vs_ref(X, Y, 6, 0, "old-style L") == 0,
               "a concave pmv polygon falls back to point sampling");
     }
@@ -202,7 +202,7 @@ static void oldstyle_inclusive(void)
     glcompat(GLC_OLDPOLYGON, 0);
     fx_count_begin();
     rectfi(0, 0, 9, 9);
-    CHECK(raster_only_rect(0, 8, 0, 8, "rectfi, GLC_OLDPOLYGON 0") == 0,
+    CHECK(rt_only_rect(0, 8, 0, 8, "rectfi, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: rectfi(0,0,9,9) is half-open, 9x9");
     fx_count_begin();
     pmv2i(2, 2);
@@ -210,17 +210,17 @@ static void oldstyle_inclusive(void)
     pdr2i(7, 7);
     pdr2i(2, 7);
     pclos();
-    CHECK(raster_only_rect(2, 6, 2, 6, "pmv, GLC_OLDPOLYGON 0") == 0,
+    CHECK(rt_only_rect(2, 6, 2, 6, "pmv, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: pmv square is 5x5");
     fx_count_begin();
     rectfi(0, 0, 4, 9);
     rectfi(4, 0, 9, 9);
-    CHECK(raster_only_rect(0, 8, 0, 8, "adjacent, GLC_OLDPOLYGON 0") == 0,
+    CHECK(rt_only_rect(0, 8, 0, 8, "adjacent, GLC_OLDPOLYGON 0") == 0,
           "GLC_OLDPOLYGON 0: adjacent rects share no pixel");
     glcompat(GLC_OLDPOLYGON, 1);
     fx_count_begin();
     rectfi(0, 0, 9, 9);
-    CHECK(raster_only_rect(0, 9, 0, 9, "rectfi, GLC_OLDPOLYGON 1") == 0,
+    CHECK(rt_only_rect(0, 9, 0, 9, "rectfi, GLC_OLDPOLYGON 1") == 0,
           "GLC_OLDPOLYGON 1 again: inclusive");
     fx_count_end();
     winclose(gid);
@@ -240,17 +240,17 @@ static void degenerate_polygons(void)
     bgnpolygon();
     endpolygon();
     bgnpolygon();
-    raster_vtx(5, 5);
+    rt_vtx(5, 5);
     endpolygon();
-    raster_polygon_user(two, 2);
-    raster_polygon_user(line3, 3);
-    raster_polygon_user(same3, 3);
-    raster_polygon_user(back, 4);
+    rt_polygon_user(two, 2);
+    rt_polygon_user(line3, 3);
+    rt_polygon_user(same3, 3);
+    rt_polygon_user(back, 4);
     for (int i = 0; i < 100; i++) {
         many[2 * i] = fx_grid(1 + 0.25 * i);
         many[2 * i + 1] = fx_grid(2 + 0.125 * i);
     }
-    raster_polygon_user(many, 100);
+    rt_polygon_user(many, 100);
     CHECK(fx_drawn() == 0, "degenerate bgnpolygons must draw nothing, "
           "%ld pixels drawn", fx_drawn());
     /* Repeated vertices do not change a real polygon. */
@@ -259,8 +259,8 @@ static void degenerate_polygons(void)
         const double dup[12] = { 2, 2, 2, 2, 20, 4, 20, 4, 8, 19, 2, 2 };
         int32_t X[3], Y[3];
         fx_count_begin();
-        raster_polygon_user(dup, 6);
-        raster_user_to_fixed(tri, 3, X, Y);
+        rt_polygon_user(dup, 6);
+        rt_user_to_fixed(tri, 3, X, Y);
         CHECK(fx_window_vs_ref(X, Y, 3, 0, "duplicated vertices") == 0,
               "a triangle with repeated vertices fills like the triangle");
     }

@@ -84,7 +84,7 @@ static void draw_shaded(const double *xy, const double (*col)[3], int n)
     for (int i = 0; i < n; i++) {
         float c[3] = { (float)col[i][0], (float)col[i][1], (float)col[i][2] };
         c3f(c);
-        raster_vtx(xy[2 * i], xy[2 * i + 1]);
+        rt_vtx(xy[2 * i], xy[2 * i + 1]);
     }
     endpolygon();
 }
@@ -97,7 +97,7 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
     long bad = 0, checked = 0;
     int32_t X[8], Y[8];
     fx_size(&w, &h);
-    raster_user_to_fixed(xy, n, X, Y);
+    rt_user_to_fixed(xy, n, X, Y);
     for (int i = 0; i < n; i++) {
         px[i] = xy[2 * i] + 0.5;        /* window coordinates */
         py[i] = xy[2 * i + 1] + 0.5;
@@ -105,7 +105,7 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             double c[3];
-            unsigned p = raster_pixel(x, y);
+            unsigned p = rt_pixel(x, y);
             if (!fx_ref_inside(X, Y, n, fx_centre(x), fx_centre(y))) {
                 if (p != 0)
                     bad++;
@@ -160,8 +160,8 @@ static void gouraud_quad_bilinear(void)
     cpack(0);
     clear();
     draw_shaded(rectxy, one, 4);
-    CHECK(abs(chan(raster_pixel(32, 24), 0) - 64) <= 1,
-          "bilinear centre: red %d, want 255/4", chan(raster_pixel(32, 24), 0));
+    CHECK(abs(chan(rt_pixel(32, 24), 0) - 64) <= 1,
+          "bilinear centre: red %d, want 255/4", chan(rt_pixel(32, 24), 0));
     CHECK(compare_gouraud(rectxy, one, 4, "one corner", &worst) == 0,
           "one red corner: thesis formulas (worst %d)", worst);
     cpack(0);
@@ -192,7 +192,7 @@ static void gouraud_triangle_planar(void)
             double l2 = ((xy[2] - xy[0]) * (y - xy[1]) -
                          (x - xy[0]) * (xy[3] - xy[1])) / det;
             double l0 = 1 - l1 - l2;
-            unsigned p = raster_pixel(x, y);
+            unsigned p = rt_pixel(x, y);
             if (l0 < 0.02 || l1 < 0.02 || l2 < 0.02)
                 continue;       /* the interior */
             checked++;
@@ -234,13 +234,13 @@ static void flat_last_vertex(void)
     clear();
     bgnpolygon();
     cpack(c[0]);
-    raster_vtx(2, 2);
+    rt_vtx(2, 2);
     cpack(c[1]);
-    raster_vtx(30, 3);
+    rt_vtx(30, 3);
     cpack(c[2]);
-    raster_vtx(33, 30);
+    rt_vtx(33, 30);
     cpack(c[3]);
-    raster_vtx(4, 28);
+    rt_vtx(4, 28);
     endpolygon();
     CHECK(pixels_with(c[3]) > 600 && pixels_with(c[3]) + pixels_with(0) ==
               40 * 40, "flat polygon: every pixel has the last vertex's "
@@ -263,16 +263,16 @@ static void flat_last_vertex(void)
     bgntmesh();
     for (int i = 0; i < 6; i++) {
         cpack(c[i]);
-        raster_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
+        rt_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
     }
     endtmesh();
     /* triangles: (v0,v1,v2) (v3,v2,v1) (v2,v3,v4) (v5,v4,v3) */
     {
         const int probe[4][2] = { { 5, 8 }, { 14, 26 }, { 20, 8 }, { 29, 26 } };
         for (int t = 0; t < 4; t++)
-            CHECK(raster_pixel(probe[t][0], probe[t][1]) == c[t + 2],
+            CHECK(rt_pixel(probe[t][0], probe[t][1]) == c[t + 2],
                   "tmesh triangle %d: %08x, want vertex %d's colour %08x", t,
-                  raster_pixel(probe[t][0], probe[t][1]), t + 2, c[t + 2]);
+                  rt_pixel(probe[t][0], probe[t][1]), t + 2, c[t + 2]);
         CHECK(pixels_with(c[0]) == 0 && pixels_with(c[1]) == 0,
               "no tmesh triangle takes vertex 0 or 1's colour");
     }
@@ -282,23 +282,23 @@ static void flat_last_vertex(void)
     bgnqstrip();
     for (int i = 0; i < 6; i++) {
         cpack(c[i]);
-        raster_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
+        rt_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
     }
     endqstrip();
-    CHECK(raster_pixel(8, 15) == c[3] && raster_pixel(24, 15) == c[5],
-          "qstrip quads take vertices 3 and 5: %08x %08x", raster_pixel(8, 15),
-          raster_pixel(24, 15));
+    CHECK(rt_pixel(8, 15) == c[3] && rt_pixel(24, 15) == c[5],
+          "qstrip quads take vertices 3 and 5: %08x %08x", rt_pixel(8, 15),
+          rt_pixel(24, 15));
     /* a flat line takes its second vertex */
     cpack(0);
     clear();
     bgnline();
     cpack(c[0]);
-    raster_vtx(1, 35);
+    rt_vtx(1, 35);
     cpack(c[1]);
-    raster_vtx(30, 35);
+    rt_vtx(30, 35);
     endline();
-    CHECK(raster_pixel(1, 35) == c[1] && raster_pixel(15, 35) == c[1] &&
-              raster_pixel(30, 35) == c[1], "flat line: the second vertex's colour");
+    CHECK(rt_pixel(1, 35) == c[1] && rt_pixel(15, 35) == c[1] &&
+              rt_pixel(30, 35) == c[1], "flat line: the second vertex's colour");
     shademodel(GOURAUD);
     winclose(gid);
 }
@@ -313,7 +313,7 @@ static long window_vs_triangles(const double (*tri)[6], int ntri,
     int32_t X[3][3], Y[3][3];
     fx_size(&w, &h);
     for (int t = 0; t < ntri; t++)
-        raster_user_to_fixed(tri[t], 3, X[t], Y[t]);
+        rt_user_to_fixed(tri[t], 3, X[t], Y[t]);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             int want = 0;
@@ -343,17 +343,17 @@ static void tmesh_triangles(void)
     fx_count_overlaps_begin();
     bgntmesh();
     for (int i = 0; i < 4; i++)
-        raster_vtx(v[i][0], v[i][1]);
+        rt_vtx(v[i][0], v[i][1]);
     endtmesh();
     CHECK(window_vs_triangles(strip, 2, "tmesh") == 0,
           "tmesh: triangles (v0,v1,v2) and (v3,v2,v1)");
     fx_count_begin();
     bgntmesh();
-    raster_vtx(v[0][0], v[0][1]);
-    raster_vtx(v[1][0], v[1][1]);
+    rt_vtx(v[0][0], v[0][1]);
+    rt_vtx(v[1][0], v[1][1]);
     swaptmesh();
-    raster_vtx(v[2][0], v[2][1]);
-    raster_vtx(v[3][0], v[3][1]);
+    rt_vtx(v[2][0], v[2][1]);
+    rt_vtx(v[3][0], v[3][1]);
     endtmesh();
     CHECK(window_vs_triangles(fan, 2, "swaptmesh") == 0,
           "swaptmesh after v1: triangles (v0,v1,v2) and (v0,v2,v3)");
@@ -371,14 +371,14 @@ static void tmesh_triangles(void)
         fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
-            raster_vtx(ccw[i][0], ccw[i][1]);
+            rt_vtx(ccw[i][0], ccw[i][1]);
         endtmesh();
         CHECK(window_vs_triangles(ztri, 2, "tmesh, backface") == 0,
               "a CCW zigzag tmesh survives backface(TRUE) whole");
         fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
-            raster_vtx(cw[i][0], cw[i][1]);
+            rt_vtx(cw[i][0], cw[i][1]);
         endtmesh();
         CHECK(fx_drawn() == 0, "the CW zigzag is removed whole (%ld)",
               fx_drawn());
@@ -397,7 +397,7 @@ static void qstrip_quads(void)
     fx_count_begin();
     bgnqstrip();
     for (int i = 0; i < 8; i++)
-        raster_vtx(x[i], y[i]);
+        rt_vtx(x[i], y[i]);
     endqstrip();
     /* quads (v0,v1,v3,v2), (v2,v3,v5,v4), (v4,v5,v7,v6) tile the strip */
     {
@@ -409,7 +409,7 @@ static void qstrip_quads(void)
         }
         {
             int32_t OX[8], OY[8];
-            raster_user_to_fixed(outline, 8, OX, OY);
+            rt_user_to_fixed(outline, 8, OX, OY);
             CHECK(fx_window_vs_ref(OX, OY, 8, 0, "qstrip") == 0,
                   "three strip quads cover the strip's outline once");
         }
@@ -418,8 +418,8 @@ static void qstrip_quads(void)
     fx_count_begin();
     {
         const double q[8] = { x[2], y[2], x[3], y[3], x[5], y[5], x[4], y[4] };
-        raster_polygon_user(q, 4);
-        raster_user_to_fixed(q, 4, X, Y);
+        rt_polygon_user(q, 4);
+        rt_user_to_fixed(q, 4, X, Y);
     }
     CHECK(fx_window_vs_ref(X, Y, 4, 0, "quad 2") == 0, "quad (v2,v3,v5,v4)");
     fx_count_end();
@@ -433,16 +433,16 @@ static void lines_both_ends(void)
     long gid = fx_window(32, 32, 0);
     fx_count_begin();
     fx_line2(2, 3, 12, 3);
-    CHECK(raster_only_rect(2, 12, 3, 3, "horizontal line") == 0,
+    CHECK(rt_only_rect(2, 12, 3, 3, "horizontal line") == 0,
           "line (2,3)-(12,3): 11 pixels, both ends");
     fx_count_begin();
     fx_line2(12, 3, 2, 3);
-    CHECK(raster_only_rect(2, 12, 3, 3, "reversed line") == 0,
+    CHECK(rt_only_rect(2, 12, 3, 3, "reversed line") == 0,
           "reversed: the same 11 pixels");
     fx_count_begin();
     move2i(5, 1);
     draw2i(5, 20);
-    CHECK(raster_only_rect(5, 5, 1, 20, "vertical draw") == 0,
+    CHECK(rt_only_rect(5, 5, 1, 20, "vertical draw") == 0,
           "move/draw (5,1)-(5,20): 20 pixels");
     fx_count_begin();
     fx_line2(1, 1, 9, 9);
@@ -460,10 +460,10 @@ static void lines_both_ends(void)
     blendfunction(BF_ONE, BF_ZERO);
     cpack(0x1);
     bgnclosedline();
-    raster_vtx(4, 4);
-    raster_vtx(14, 4);
-    raster_vtx(14, 14);
-    raster_vtx(4, 14);
+    rt_vtx(4, 4);
+    rt_vtx(14, 4);
+    rt_vtx(14, 14);
+    rt_vtx(4, 14);
     endclosedline();
     CHECK(fx_drawn() == 40, "closed 10x10 square outline: 40 pixels, "
           "got %ld", fx_drawn());
@@ -474,15 +474,15 @@ static void lines_both_ends(void)
     clear();
     bgnline();
     cpack(0xff0000ff);
-    raster_vtx(1, 25);
+    rt_vtx(1, 25);
     cpack(0xffff0000);
-    raster_vtx(21, 25);
+    rt_vtx(21, 25);
     endline();
-    CHECK(raster_pixel(1, 25) == 0xff0000ff && raster_pixel(21, 25) == 0xffff0000,
-          "Gouraud line ends: %08x %08x", raster_pixel(1, 25), raster_pixel(21, 25));
-    CHECK(abs(chan(raster_pixel(11, 25), 0) - 128) <= 1 &&
-              abs(chan(raster_pixel(11, 25), 2) - 128) <= 1,
-          "Gouraud line middle: %08x", raster_pixel(11, 25));
+    CHECK(rt_pixel(1, 25) == 0xff0000ff && rt_pixel(21, 25) == 0xffff0000,
+          "Gouraud line ends: %08x %08x", rt_pixel(1, 25), rt_pixel(21, 25));
+    CHECK(abs(chan(rt_pixel(11, 25), 0) - 128) <= 1 &&
+              abs(chan(rt_pixel(11, 25), 2) - 128) <= 1,
+          "Gouraud line middle: %08x", rt_pixel(11, 25));
     fx_count_end();
     winclose(gid);
 }
@@ -492,13 +492,13 @@ static void points(void)
     long gid = fx_window(16, 16, 0);
     fx_count_begin();
     pnt2i(5, 6);
-    CHECK(raster_only_rect(5, 5, 6, 6, "pnt2i") == 0, "pnt2i(5,6): pixel (5,6)");
+    CHECK(rt_only_rect(5, 5, 6, 6, "pnt2i") == 0, "pnt2i(5,6): pixel (5,6)");
     fx_count_begin();
     bgnpoint();
-    raster_vtx(1, 1);
-    raster_vtx(fx_grid(3.4), fx_grid(7.45));
-    raster_vtx(15, 15);
-    raster_vtx(16, 3);         /* outside: nothing */
+    rt_vtx(1, 1);
+    rt_vtx(fx_grid(3.4), fx_grid(7.45));
+    rt_vtx(15, 15);
+    rt_vtx(16, 3);         /* outside: nothing */
     endpoint();
     CHECK(fx_drawn() == 3 && fx_red(1, 1) == 1 && fx_red(3, 7) == 1 &&
               fx_red(15, 15) == 1, "bgnpoint: three pixels (%ld)",

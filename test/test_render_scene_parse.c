@@ -133,7 +133,7 @@ static void test_parse_every_statement(void)
 
     for (i = 0; i < sizeof parse_cases / sizeof parse_cases[0]; i++) {
         const struct parse_case *c = &parse_cases[i];
-        struct scene *s = scene_test_parse(c->text, err, sizeof err);
+        struct scene *s = rs_parse(c->text, err, sizeof err);
         const char *w = c->want;
 
         if (!s) {
@@ -188,7 +188,7 @@ static void test_many_ships(void)
     for (i = 0; i < n; i++)
         o += (size_t)snprintf(text + o, cap - o, "ship s%zu %s at %zu 0\n", i,
                               i % 2 ? "ffg7" : "ddg51", i);
-    s = scene_test_parse(text, err, sizeof err);
+    s = rs_parse(text, err, sizeof err);
     CHECK(s != NULL, "%s", err);
     if (s) {
         CHECK(s->nships == n, "%zu ships, want %zu", s->nships, n);
@@ -279,7 +279,7 @@ static void test_errors_have_line_numbers(void)
 
     for (i = 0; i < sizeof error_cases / sizeof error_cases[0]; i++) {
         const struct error_case *c = &error_cases[i];
-        struct scene *s = scene_test_parse(c->text, err, sizeof err);
+        struct scene *s = rs_parse(c->text, err, sizeof err);
 
         if (s) {
             test_fail(__FILE__, __LINE__, "case %zu '%s' accepted", i,
@@ -315,7 +315,7 @@ static void test_load_missing_file(void)
 /* Setup fails with "t.scene:LINE: ..." holding want. */
 static void setup_fails(const char *text, long line, const char *want)
 {
-    struct scene *s = scene_test_good(text);
+    struct scene *s = rs_good(text);
     char err[2048], prefix[64];
     long gid;
 
@@ -335,8 +335,9 @@ static void setup_fails(const char *text, long line, const char *want)
 static void test_setup_errors(void)
 {
     char text[1024];
-    const char *bad = scene_test_write_file("bad.obj", "Material\nunobtainium\nsnorm\n3\n"
-                                 "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+    const char *bad = rs_write_file("bad.obj",
+                                    "Material\nunobtainium\nsnorm\n3\n"
+                                    "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
 
     setup_fails("size 8 8\n\nship a nosuch at 0 0", 3,
                 "model 'nosuch' not found (looked for nosuch.obj and "
@@ -346,14 +347,14 @@ static void test_setup_errors(void)
     snprintf(text, sizeof text, "size 8 8\nship a %s at 0 0", bad);
     setup_fails(text, 2, "unknown material 'unobtainium'");
     snprintf(text, sizeof text, "size 8 8\nship a %s/no.obj at 0 0",
-             scene_test_build_dir());
+             rs_build_dir());
     setup_fails(text, 2, "no.obj: cannot open");
 }
 
 /* A model may be a ship coordinate file: its normals are computed. */
 static void test_ship_coordinate_model(void)
 {
-    const char *path = scene_test_write_file("box.ship", scene_test_box_ship);
+    const char *path = rs_write_file("box.ship", rs_box_ship);
     char text[1024];
     struct frame f;
     struct scene *s;
@@ -361,8 +362,8 @@ static void test_ship_coordinate_model(void)
 
     snprintf(text, sizeof text, "size 64 48\ncamera eye 0 5 100 target 0 5 0"
              "\nsun 0 30\nship b %s at 0 0 heading 90", path);
-    s = scene_test_good(text);
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    s = rs_good(text);
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
@@ -371,7 +372,8 @@ static void test_ship_coordinate_model(void)
     /* the side facing the camera (model +z, south) faces the sun's
      * opposite: dim but not black, and not the sky or ocean colour */
     for (i = 0; i < (size_t)f.w * (size_t)f.h; i++)
-        lit += scene_test_rgb(f.px[i]) != scene_test_pack(s->sky) && scene_test_pixel(&f, 0, 0) != scene_test_rgb(f.px[i]);
+        lit += rs_rgb(f.px[i]) != rs_pack(s->sky) &&
+               rs_pixel(&f, 0, 0) != rs_rgb(f.px[i]);
     CHECK(lit > 100, "the box drew %zu pixels", lit);
     free(f.px);
     scene_free(s);

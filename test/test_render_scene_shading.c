@@ -1,14 +1,14 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_render_scene_shading.c - the renderer's scene code (cmd/scene.c), linked
- * in: every statement of the scene format parsed (a table), every kind of
- * bad scene rejected with its line number (a table), model and material
- * errors at setup, and rendered scenes checked against geometry the test
- * works out itself from docs/scene-format.md: the horizon row, where each
- * ship's bounding box lands, the compass and the handedness of a heading,
- * the bridge camera riding its ship, flat against Gouraud, the drawing
- * order errors of backface removal alone (thesis III.B) that the z-buffer
- * removes, and lighting off.
+ * test_render_scene_shading.c - the renderer's scene code (cmd/scene.c),
+ * linked in: every statement of the scene format parsed (a table), every
+ * kind of bad scene rejected with its line number (a table), model and
+ * material errors at setup, and rendered scenes checked against geometry the
+ * test works out itself from docs/scene-format.md: the horizon row, where
+ * each ship's bounding box lands, the compass and the handedness of a
+ * heading, the bridge camera riding its ship, flat against Gouraud, the
+ * drawing order errors of backface removal alone (thesis III.B) that the
+ * z-buffer removes, and lighting off.
  *
  * Images are small (at most 320x240) so the whole program runs in a
  * second or two, sanitizers included.  The ship models are the build's
@@ -47,8 +47,8 @@ static size_t distinct(const struct frame *f, const struct rect *r)
         return 0;
     for (y = 0; y < f->h; y++)
         for (x = 0; x < f->w; x++) {
-            unsigned p = scene_test_pixel(f, x, y);
-            if (!scene_test_in_rect(r, x, y, 0))
+            unsigned p = rs_pixel(f, x, y);
+            if (!rs_in_rect(r, x, y, 0))
                 continue;
             for (i = 0; i < n && seen[i] != p; i++)
                 ;
@@ -75,26 +75,26 @@ static void test_flat_and_gouraud_differ_on_the_hull(void)
     int x, y;
 
     snprintf(text, sizeof text, "%sshade gouraud\n", broadside);
-    s = scene_test_good(text);
-    if (!s || scene_test_render(s, 0, &g) < 0) {
+    s = rs_good(text);
+    if (!s || rs_render(s, 0, &g) < 0) {
         scene_free(s);
         return;
     }
     s->shade = SCENE_FLAT;      /* what --shade flat does */
-    if (scene_test_render(s, 0, &fl) < 0) {
+    if (rs_render(s, 0, &fl) < 0) {
         free(g.px);
         scene_free(s);
         return;
     }
-    c = scene_test_make_cam(eye, target, up, 40, g.w, g.h);
-    r = scene_test_ship_rect(&c, &s->models[0], 0, -300, 90, -1e9);
+    c = rs_make_cam(eye, target, up, 40, g.w, g.h);
+    r = rs_ship_rect(&c, &s->models[0], 0, -300, 90, -1e9);
     for (y = 0; y < g.h; y++)
         for (x = 0; x < g.w; x++) {
-            int d = scene_test_pixel(&g, x, y) != scene_test_pixel(&fl, x, y);
-            if (scene_test_in_rect(&r, x, y, 1.5)) {
+            int d = rs_pixel(&g, x, y) != rs_pixel(&fl, x, y);
+            if (rs_in_rect(&r, x, y, 1.5)) {
                 differ += d;
-                ship += scene_test_pixel(&g, x, y) != scene_test_pixel(&g, 0, 0) &&
-                        scene_test_pixel(&g, x, y) != scene_test_pixel(&g, 0, g.h - 1);
+                ship += rs_pixel(&g, x, y) != rs_pixel(&g, 0, 0) &&
+                        rs_pixel(&g, x, y) != rs_pixel(&g, 0, g.h - 1);
             }
             else
                 outside += d;
@@ -121,21 +121,21 @@ static void test_lighting_off_shows_material_colours(void)
     unsigned sky, ocean;
 
     snprintf(text, sizeof text, "%slighting off\n", broadside);
-    s = scene_test_good(text);
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    s = rs_good(text);
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
-    sky = scene_test_pack(s->sky);
-    ocean = scene_test_pack(s->ocean_colour);
+    sky = rs_pack(s->sky);
+    ocean = rs_pack(s->ocean_colour);
     for (i = 0; i < (size_t)f.w * (size_t)f.h; i++) {
-        unsigned p = scene_test_rgb(f.px[i]);
+        unsigned p = rs_rgb(f.px[i]);
         int found = 0;
-        if (scene_test_channel_diff(p, sky) == 0 || scene_test_channel_diff(p, ocean) <= 1)
+        if (rs_channel_diff(p, sky) == 0 || rs_channel_diff(p, ocean) <= 1)
             continue;
         ship++;
         for (k = 0; k < s->matlib->count && !found; k++)
-            found = scene_test_channel_diff(p, scene_test_pack(s->matlib->materials[k].diffuse))
+            found = rs_channel_diff(p, rs_pack(s->matlib->materials[k].diffuse))
                     <= 1;
         bad += !found;
     }
@@ -166,24 +166,24 @@ static void test_backface_alone_shows_drawing_order(void)
         unsigned sky, ocean;
 
         snprintf(text, sizeof text, "%shidden %s\n", near_only, modes[m]);
-        if (scene_test_render_text(text, 0, &alone) < 0)
+        if (rs_render_text(text, 0, &alone) < 0)
             return;
         snprintf(text, sizeof text, "%shidden %s\n"
                  "ship far cvn68 at 0 -1500 heading 270\n", near_only,
                  modes[m]);
-        if (scene_test_render_text(text, 0, &both) < 0) {
+        if (rs_render_text(text, 0, &both) < 0) {
             free(alone.px);
             return;
         }
-        sky = scene_test_pixel(&alone, 0, alone.h - 1);
-        ocean = scene_test_pixel(&alone, 0, 0);
+        sky = rs_pixel(&alone, 0, alone.h - 1);
+        ocean = rs_pixel(&alone, 0, 0);
         n = (size_t)alone.w * (size_t)alone.h;
         for (i = 0; i < n; i++) {
-            unsigned p = scene_test_rgb(alone.px[i]);
+            unsigned p = rs_rgb(alone.px[i]);
             if (p == sky || p == ocean)
                 continue;
             mine++;
-            changed += p != scene_test_rgb(both.px[i]);
+            changed += p != rs_rgb(both.px[i]);
         }
         CHECK(mine > 500, "%s: the destroyer drew %zu pixels", modes[m],
               mine);
@@ -211,7 +211,7 @@ static void test_default_scene(void)
         test_fail(__FILE__, __LINE__, "%s", err);
         return;
     }
-    scene_add_model_dir(s, scene_test_ships_dir());
+    scene_add_model_dir(s, rs_ships_dir());
     gid = scene_open_window(s);
     CHECK(scene_setup_models(s, err, sizeof err) == 0, "%s", err);
     CHECK(s->npolygons >= 900 && s->npolygons <= 1100,
@@ -244,7 +244,7 @@ static void test_ship_scene_same_at_1_2_3_threads(void)
         test_fail(__FILE__, __LINE__, "%s", err);
         return;
     }
-    scene_add_model_dir(s, scene_test_ships_dir());
+    scene_add_model_dir(s, rs_ships_dir());
     for (int n = 1; n <= 3; n++) {
         irisgl_framebuffer fb;
         long gid;

@@ -39,10 +39,10 @@ static unsigned box_face(double sun_azimuth)
     snprintf(text, sizeof text, "size 64 48\nfov 30\nlighting on\n"
              "camera eye -100 5 0 target 0 5 0\nsun %g 0\n"
              "ship b %s at 0 0 heading 0\n", sun_azimuth,
-             scene_test_write_file("box.ship", scene_test_box_ship));
-    if (scene_test_render_text(text, 0, &f) < 0)
+             rs_write_file("box.ship", rs_box_ship));
+    if (rs_render_text(text, 0, &f) < 0)
         return 0;
-    p = scene_test_pixel(&f, f.w / 2, f.h / 2);
+    p = rs_pixel(&f, f.w / 2, f.h / 2);
     free(f.px);
     return p;
 }
@@ -64,10 +64,10 @@ static void test_sun_is_fixed_in_the_world(void)
 
 static void test_ships_move_by_speed_times_time(void)
 {
-    struct scene *s = scene_test_good("ship e ddg51 at 10 20 heading 90 speed 36\n"
-                           "ship n ffg7 at 0 0 heading 0 speed 10\n"
-                           "ship s vlcc at 0 0 heading 180 speed 1\n"
-                           "ship w cvn68 at 0 0 heading 225 speed 20\n");
+    struct scene *s = rs_good("ship e ddg51 at 10 20 heading 90 speed 36\n"
+                              "ship n ffg7 at 0 0 heading 0 speed 10\n"
+                              "ship s vlcc at 0 0 heading 180 speed 1\n"
+                              "ship w cvn68 at 0 0 heading 225 speed 20\n");
     double p[3], h, v = 1852.0 / 3600.0;
 
     if (!s)
@@ -88,9 +88,9 @@ static void test_ships_move_by_speed_times_time(void)
 
 static void test_bridge_camera_pose(void)
 {
-    struct scene *s = scene_test_good("ship own ddg51 at 100 50 heading 90 speed 20\n"
-                           "camera bridge own height 16 forward 30 "
-                           "bearing -90 elevation -10\n");
+    struct scene *s = rs_good("ship own ddg51 at 100 50 heading 90 speed 20\n"
+                              "camera bridge own height 16 forward 30 "
+                              "bearing -90 elevation -10\n");
     double eye[3], dir[3], up[3], run = 20 * 1852.0 / 3600.0 * 5;
 
     if (!s)
@@ -117,20 +117,20 @@ static void test_bridge_camera_pose(void)
 static void check_horizon(const char *text, double pitch, double fov,
                           const char *what)
 {
-    struct scene *s = scene_test_good(text);
+    struct scene *s = rs_good(text);
     struct frame f;
     double yh;
     unsigned sky, ocean;
     long bad = 0, sky_rows = 0, ocean_rows = 0;
     int x, y;
 
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
     yh = (1 - tan(pitch * DEG) / tan(fov / 2 * DEG)) / 2 * f.h;
-    sky = scene_test_pack(s->sky);
-    ocean = scene_test_pixel(&f, f.w / 2, 0);
+    sky = rs_pack(s->sky);
+    ocean = rs_pixel(&f, f.w / 2, 0);
     CHECK(ocean != sky, "%s: the bottom row is sky", what);
     for (y = 0; y < f.h; y++) {
         double c = y + 0.5;
@@ -141,16 +141,16 @@ static void check_horizon(const char *text, double pitch, double fov,
         else
             ocean_rows++;
         for (x = 0; x < f.w; x++)
-            bad += scene_test_pixel(&f, x, y) != (c > yh ? sky : ocean);
+            bad += rs_pixel(&f, x, y) != (c > yh ? sky : ocean);
     }
     CHECK(bad == 0, "%s: %ld pixels on the wrong side of the horizon at "
           "row %.2f", what, bad, yh);
     CHECK(sky_rows > 5 && ocean_rows > 5, "%s: horizon at %.1f is not in "
           "the picture", what, yh);
     if (!s->lighting)
-        CHECK(scene_test_channel_diff(ocean, scene_test_pack(s->ocean_colour)) <= 1,
+        CHECK(rs_channel_diff(ocean, rs_pack(s->ocean_colour)) <= 1,
               "%s: unlit ocean %06x, want %06x", what, ocean,
-              scene_test_pack(s->ocean_colour));
+              rs_pack(s->ocean_colour));
     free(f.px);
     scene_free(s);
 }
@@ -183,15 +183,15 @@ static void test_no_ocean(void)
 {
     struct frame f;
     size_t i, n, bad = 0;
-    struct scene *s = scene_test_good("size 40 30\nocean none\nsky 0.2 0.4 0.6");
+    struct scene *s = rs_good("size 40 30\nocean none\nsky 0.2 0.4 0.6");
 
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
     n = (size_t)f.w * (size_t)f.h;
     for (i = 0; i < n; i++)
-        bad += scene_test_rgb(f.px[i]) != scene_test_pack(s->sky);
+        bad += rs_rgb(f.px[i]) != rs_pack(s->sky);
     CHECK(bad == 0, "%zu pixels are not sky without an ocean", bad);
     CHECK(s->npolygons == 0, "%zu polygons", s->npolygons);
     free(f.px);
@@ -235,7 +235,7 @@ static void test_ships_where_geometry_predicts(void)
                          "sun 180 40\nbacklit on\n");
     for (i = 0; i < NPLACED; i++) {
         double d[3];
-        scene_test_compass(placed[i].bearing, 0, d);
+        rs_compass(placed[i].bearing, 0, d);
         pos[i][0] = placed[i].range * d[0];
         pos[i][1] = placed[i].range * d[2];
         o += (size_t)snprintf(text + o, sizeof text - o,
@@ -243,28 +243,28 @@ static void test_ships_where_geometry_predicts(void)
                               placed[i].model, pos[i][0], pos[i][1],
                               placed[i].heading);
     }
-    s = scene_test_good(text);
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    s = rs_good(text);
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
-    c = scene_test_make_cam(eye, target, up, 40, f.w, f.h);
-    sky = scene_test_pack(s->sky);
-    ocean = scene_test_pixel(&f, f.w / 2, 0);
+    c = rs_make_cam(eye, target, up, 40, f.w, f.h);
+    sky = rs_pack(s->sky);
+    ocean = rs_pixel(&f, f.w / 2, 0);
     for (i = 0; i < NPLACED; i++) {
         const struct scene_model *m = &s->models[s->ships[i].model];
-        full[i] = scene_test_ship_rect(&c, m, pos[i][0], pos[i][1], placed[i].heading,
-                            -1e9);
-        above[i] = scene_test_ship_rect(&c, m, pos[i][0], pos[i][1], placed[i].heading,
-                             0);
+        full[i] = rs_ship_rect(&c, m, pos[i][0], pos[i][1], placed[i].heading,
+                               -1e9);
+        above[i] = rs_ship_rect(&c, m, pos[i][0], pos[i][1], placed[i].heading,
+                                0);
     }
     /* inside each box (above the water) the ship covers a good part */
     for (i = 0; i < NPLACED; i++) {
         long in = 0, ship = 0;
         for (y = 0; y < f.h; y++)
             for (x = 0; x < f.w; x++) {
-                unsigned p = scene_test_pixel(&f, x, y);
-                if (!scene_test_in_rect(&above[i], x, y, 0))
+                unsigned p = rs_pixel(&f, x, y);
+                if (!rs_in_rect(&above[i], x, y, 0))
                     continue;
                 in++;
                 ship += p != sky && p != ocean;
@@ -278,10 +278,10 @@ static void test_ships_where_geometry_predicts(void)
     /* and outside every box there is only sky and ocean */
     for (y = 0; y < f.h; y++)
         for (x = 0; x < f.w; x++) {
-            unsigned p = scene_test_pixel(&f, x, y);
+            unsigned p = rs_pixel(&f, x, y);
             int inside = 0;
             for (i = 0; i < NPLACED; i++)
-                inside |= scene_test_in_rect(&full[i], x, y, 1.5);
+                inside |= rs_in_rect(&full[i], x, y, 1.5);
             outside_bad += !inside && p != sky && p != ocean;
         }
     CHECK(outside_bad == 0, "%zu ship pixels outside every predicted box",
@@ -307,8 +307,8 @@ static void island_side(double heading, double want_dx, double want_dy)
     snprintf(text, sizeof text, "size 200 200\nfov 40\nlighting off\n"
              "camera eye 0 1200 0 target 0 0 0 up 0 0 -1\n"
              "ship cv cvn68 at 0 0 heading %g\n", heading);
-    s = scene_test_good(text);
-    if (!s || scene_test_render(s, 0, &f) < 0) {
+    s = rs_good(text);
+    if (!s || rs_render(s, 0, &f) < 0) {
         scene_free(s);
         return;
     }
@@ -318,11 +318,11 @@ static void island_side(double heading, double want_dx, double want_dy)
         int j;
         for (j = 0; j < 3; j++)
             c[j] = s->matlib->materials[k - 1].diffuse[j];
-        grey = scene_test_pack(c);
+        grey = rs_pack(c);
     }
     for (y = 0; y < f.h; y++)
         for (x = 0; x < f.w; x++)
-            if (scene_test_channel_diff(scene_test_pixel(&f, x, y), grey) <= 1) {
+            if (rs_channel_diff(rs_pixel(&f, x, y), grey) <= 1) {
                 sx += x + 0.5 - f.w / 2.0;
                 sy += y + 0.5 - f.h / 2.0;
                 n++;
@@ -359,15 +359,15 @@ static void test_bridge_camera_rides_its_ship(void)
     unsigned sky;
     int k;
 
-    if (scene_test_render_text("size 200 150\nfov 45\n"
-                    "ship own ddg51 at 100 200 heading 60 speed 30\n"
-                    "camera bridge own height 20 forward 200 bearing 30 "
-                    "elevation -2\n"
-                    "ship other ffg7 range 900 bearing 90 from own "
-                    "heading 10\n", t, &a) < 0)
+    if (rs_render_text("size 200 150\nfov 45\n"
+                       "ship own ddg51 at 100 200 heading 60 speed 30\n"
+                       "camera bridge own height 20 forward 200 bearing 30 "
+                       "elevation -2\n"
+                       "ship other ffg7 range 900 bearing 90 from own "
+                       "heading 10\n", t, &a) < 0)
         return;
-    scene_test_compass(60, 0, bow);
-    scene_test_compass(90, -2, dir);
+    rs_compass(60, 0, bow);
+    rs_compass(90, -2, dir);
     for (k = 0; k < 3; k++)
         eye[k] = (k == 0 ? 100 : k == 2 ? 200 : 0) + (run + 200) * bow[k];
     eye[1] = 20;
@@ -376,15 +376,16 @@ static void test_bridge_camera_rides_its_ship(void)
              "ship other ffg7 at %.9f 200 heading 10\n", eye[0], eye[1],
              eye[2], eye[0] + 1000 * dir[0], eye[1] + 1000 * dir[1],
              eye[2] + 1000 * dir[2], 100 + 900.0);
-    if (scene_test_render_text(text, 0, &b) < 0) {
+    if (rs_render_text(text, 0, &b) < 0) {
         free(a.px);
         return;
     }
-    sky = scene_test_pixel(&a, 0, a.h - 1);
+    sky = rs_pixel(&a, 0, a.h - 1);
     n = (size_t)a.w * (size_t)a.h;
     for (i = 0; i < n; i++) {
-        differ += scene_test_channel_diff(a.px[i], b.px[i]) > 2;
-        drawn += scene_test_rgb(a.px[i]) != sky && scene_test_rgb(a.px[i]) != scene_test_pixel(&a, 0, 0);
+        differ += rs_channel_diff(a.px[i], b.px[i]) > 2;
+        drawn += rs_rgb(a.px[i]) != sky &&
+                 rs_rgb(a.px[i]) != rs_pixel(&a, 0, 0);
     }
     CHECK(drawn > 100, "the other ship drew %zu pixels", drawn);
     CHECK(differ * 500 <= n, "%zu of %zu pixels differ from the explicit "

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_robust_extremes.c - never crash, never write out of bounds, whatever the
- * program does (docs/design.md, "Errors"): calls before winopen, misused
+ * test_robust_extremes.c - never crash, never write out of bounds, whatever
+ * the program does (docs/design.md, "Errors"): calls before winopen, misused
  * calls and unknown tokens (one warning each, naming the call, then
  * ignored), NaN, infinities, 1e30, w <= 0, huge viewports, huge and
  * degenerate polygons, lines and points, and a fixed-seed fuzz loop of
- * random primitives and state changes.  Run it under `make test SANITIZE=1` for
- * the out-of-bounds half; without the sanitizer a canary window checks
+ * random primitives and state changes.  Run it under `make test SANITIZE=1`
+ * for the out-of-bounds half; without the sanitizer a canary window checks
  * that nothing else was written.
  *
  * The library reports each kind of warning once per process; every case
@@ -59,11 +59,11 @@ static void nan_inf_huge_vertices(void)
         for (int pos = 0; pos < 6; pos++) {
             double c[6] = { 10, 10, 50, 12, 30, 40 };
             c[pos] = bad[b];
-            robust_blank();
+            rb_blank();
             tri(c[0], c[1], c[2], c[3], c[4], c[5]);
             CHECK(fx_drawn() == 0, "a triangle with %g in coordinate %d is "
                   "dropped (%ld pixels)", bad[b], pos, fx_drawn());
-            robust_blank();
+            rb_blank();
             bgnline();
             vtx2(c[0], c[1]);
             vtx2(c[2], c[3]);
@@ -77,38 +77,38 @@ static void nan_inf_huge_vertices(void)
                   "segment (%ld)", bad[b], fx_drawn());
         }
     /* w = NaN, w = inf */
-    robust_blank();
+    rb_blank();
     bgnpolygon();
-    robust_vtx4(10, 10, 0, 1);
-    robust_vtx4(50, 10, 0, NAN);
-    robust_vtx4(30, 40, 0, 1);
+    rb_vtx4(10, 10, 0, 1);
+    rb_vtx4(50, 10, 0, NAN);
+    rb_vtx4(30, 40, 0, 1);
     endpolygon();
     bgnpolygon();
-    robust_vtx4(10, 10, 0, INFINITY);
-    robust_vtx4(50, 10, 0, 1);
-    robust_vtx4(30, 40, 0, 1);
+    rb_vtx4(10, 10, 0, INFINITY);
+    rb_vtx4(50, 10, 0, 1);
+    rb_vtx4(30, 40, 0, 1);
     endpolygon();
     CHECK(fx_drawn() == 0, "w = NaN or inf: dropped (%ld)", fx_drawn());
     /* (0,0) (1e30,0) (0,1e30): everything from the centre of pixel
      * (0,0) up and right - the whole window (its left and bottom edges
      * lie on centres and are in). */
-    robust_blank();
+    rb_blank();
     tri(0, 0, 1e30, 0, 0, 1e30);
     CHECK(fx_drawn() == 64 * 48, "1e30 triangle covers the window: %ld",
           fx_drawn());
-    robust_blank();
+    rb_blank();
     tri(0, 0, -1e30, 0, 0, -1e30);
     CHECK(fx_drawn() == 0, "-1e30 triangle is below and left: %ld", fx_drawn());
-    robust_blank();
+    rb_blank();
     tri(-1e30, -1e30, 1e30, -1e30, 0, 1e30);
     CHECK(fx_drawn() == 64 * 48, "+-1e30 triangle covers the window: %ld",
           fx_drawn());
-    robust_blank();
+    rb_blank();
     tri(1e38, 1e38, -1e38, 1e38, 0, -1e38);
     CHECK(fx_drawn() == 64 * 48, "+-1e38 triangle covers the window: %ld",
           fx_drawn());
     /* lines: (0,0)-(1e30,1e30) is the diagonal, (-1e30,5)-(1e30,5) a row */
-    robust_blank();
+    rb_blank();
     fx_line2(0, 0, 1e30, 1e30);
     {
         long diag = 0;
@@ -117,7 +117,7 @@ static void nan_inf_huge_vertices(void)
         CHECK(diag == 48 && fx_drawn() == 48, "1e30 diagonal: %ld on it, %ld "
               "drawn", diag, fx_drawn());
     }
-    robust_blank();
+    rb_blank();
     fx_line2(-1e30, 5, 1e30, 5);
     {
         long row = 0;
@@ -126,13 +126,13 @@ static void nan_inf_huge_vertices(void)
         CHECK(row == 64 && fx_drawn() == 64, "1e30 horizontal line: row 5 "
               "(%ld, %ld drawn)", row, fx_drawn());
     }
-    robust_blank();
+    rb_blank();
     pnt2(1e30f, 5);
     pnt2(-1e30f, 5);
     pnt2(5, 1e30f);
     CHECK(fx_drawn() == 0, "points at 1e30 draw nothing");
     /* transforms that overflow to infinity */
-    robust_blank();
+    rb_blank();
     pushmatrix();
     scale(1e30f, 1e30f, 1);
     tri(1e10, 1e10, 2e10, 1e10, 1e10, 2e10);
@@ -155,26 +155,26 @@ static void w_zero_and_negative(void)
      * w > 0 side); nothing may be drawn outside the window */
     for (int k = 0; k < 300; k++) {
         int n = 3 + (int)fx_below(&r, 6);
-        robust_blank();
+        rb_blank();
         bgnpolygon();
         for (int i = 0; i < n; i++) {
             double w = fx_below(&r, 3) == 0 ? 0 : fx_uniform(&r, -2, 2);
-            robust_vtx4(fx_uniform(&r, -100, 200) * w, fx_uniform(&r, -100, 200) * w,
-                 fx_uniform(&r, -2, 2), w);
+            rb_vtx4(fx_uniform(&r, -100, 200) * w, fx_uniform(&r, -100, 200) * w,
+                    fx_uniform(&r, -2, 2), w);
         }
         endpolygon();
         bgnline();
-        robust_vtx4(fx_uniform(&r, -100, 200), 3, 0, fx_uniform(&r, -1, 1));
-        robust_vtx4(fx_uniform(&r, -100, 200), 9, 0, fx_uniform(&r, -1, 1));
+        rb_vtx4(fx_uniform(&r, -100, 200), 3, 0, fx_uniform(&r, -1, 1));
+        rb_vtx4(fx_uniform(&r, -100, 200), 9, 0, fx_uniform(&r, -1, 1));
         endline();
     }
     /* a triangle with one vertex at w = 0 under perspective */
     perspective(600, 64.0f / 48, 0.1f, 100);
-    robust_blank();
+    rb_blank();
     bgnpolygon();
-    robust_vtx4(-1, -1, -5, 1);
-    robust_vtx4(1, -1, -5, 1);
-    robust_vtx4(0, 1, -1, 0);
+    rb_vtx4(-1, -1, -5, 1);
+    rb_vtx4(1, -1, -5, 1);
+    rb_vtx4(0, 1, -1, 0);
     endpolygon();
     CHECK(fx_drawn() > 0 && fx_drawn() <= 64 * 48, "w = 0 vertex under "
           "perspective: %ld pixels", fx_drawn());
@@ -204,7 +204,7 @@ static void huge_viewports(void)
         long outside = 0;
         viewport(vps[k][0], vps[k][1], vps[k][2], vps[k][3]);
         scrmask(0, 63, 0, 47);
-        robust_blank();
+        rb_blank();
         tri(-0.5, -0.5, 63.5, -0.5, 63.5, 47.5);
         tri(-0.5, -0.5, 63.5, 47.5, -0.5, 47.5);
         rectfi(0, 0, 63, 47);
@@ -236,10 +236,10 @@ static void huge_viewports(void)
     /* the screen mask beyond the window */
     viewport(0, 63, 0, 47);
     scrmask(-32768, 32767, -32768, 32767);
-    robust_blank();
+    rb_blank();
     rectfi(-100, -100, 200, 200);
     CHECK(fx_drawn() == 64 * 48, "a huge screen mask is cut to the window");
-    robust_blank();
+    rb_blank();
     scrmask(100, 200, 100, 200);
     rectfi(-100, -100, 200, 200);
     CHECK(fx_drawn() == 0, "a screen mask off the window draws nothing");
@@ -255,7 +255,7 @@ static void huge_and_degenerate_polygons(void)
     fx_rng r;
     fx_seed(&r, 42);
     /* degenerate ones draw nothing and do not crash */
-    robust_blank();
+    rb_blank();
     for (int k = 0; k < 200; k++) {
         /* integer points and quarter steps: exactly collinear */
         int n = (int)fx_below(&r, 6);
@@ -272,7 +272,7 @@ static void huge_and_degenerate_polygons(void)
     CHECK(fx_drawn() == 0, "collinear and coincident polygons: %ld pixels",
           fx_drawn());
     /* a 10,000-vertex random polygon, clipped */
-    robust_blank();
+    rb_blank();
     bgnpolygon();
     for (int i = 0; i < 10000; i++)
         vtx2(fx_uniform(&r, -20, 84), fx_uniform(&r, -20, 68));
@@ -318,7 +318,7 @@ static void huge_and_degenerate_polygons(void)
     /* a 100,000-vertex self-intersecting random walk */
     {
         double x = 32, y = 24;
-        robust_blank();
+        rb_blank();
         bgnpolygon();
         for (int i = 0; i < N; i++) {
             x += fx_uniform(&r, -3, 3);
@@ -340,10 +340,10 @@ static void huge_and_degenerate_polygons(void)
             fp[i][1] = (float)(24 + 15 * sin(a));
             fp[i][2] = 0;
         }
-        robust_blank();
+        rb_blank();
         polf(10000, fp);
         CHECK(fx_drawn() > 600, "polf with 10,000 vertices (%ld)", fx_drawn());
-        robust_blank();
+        rb_blank();
         poly(10000, fp);
         CHECK(fx_drawn() > 60, "poly with 10,000 vertices (%ld)", fx_drawn());
     }
@@ -357,7 +357,7 @@ static void far_off_screen(void)
                                { 0, -1e9 } };
     for (int k = 0; k < 4; k++) {
         double ox = off[k][0], oy = off[k][1];
-        robust_blank();
+        rb_blank();
         tri(ox + 10, oy + 10, ox + 50, oy + 10, ox + 30, oy + 40);
         tri(ox - 1e6, oy - 1e6, ox + 1e6, oy - 1e6, ox, oy + 1e6);
         fx_line2(ox, oy, ox + 60, oy + 40);
@@ -390,7 +390,7 @@ static void lines_and_points_extreme(void)
         /* Everything, then only the primitives whose coordinates are all
          * finite: a NaN or infinite end must draw nothing at all. */
         for (int pass = 0; pass < 2; pass++) {
-            robust_blank();
+            rb_blank();
             for (int a = 0; a < NV; a++)
                 for (int b = 0; b < NV; b++) {
                     double c = vals[(a + b) % NV], d = vals[(a + 3) % NV];
@@ -420,7 +420,7 @@ static void lines_and_points_extreme(void)
     linewidth(1);
     /* a wide line along the border stays inside */
     linewidth(9);
-    robust_blank();
+    rb_blank();
     fx_line2(0, 0, 63, 0);
     {
         long rows = 0;
@@ -494,5 +494,5 @@ int main(void)
     CHILD_RUN(lines_and_points_extreme);
     CHILD_RUN(line_to_w0_returns);
     CHILD_RUN(raster_nan_line_returns);
-    return test_finish() || robust_any_child_failed;
+    return test_finish() || rb_any_child_failed;
 }

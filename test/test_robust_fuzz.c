@@ -5,8 +5,8 @@
  * calls and unknown tokens (one warning each, naming the call, then
  * ignored), NaN, infinities, 1e30, w <= 0, huge viewports, huge and
  * degenerate polygons, lines and points, and a fixed-seed fuzz loop of
- * random primitives and state changes.  Run it under `make test SANITIZE=1` for
- * the out-of-bounds half; without the sanitizer a canary window checks
+ * random primitives and state changes.  Run it under `make test SANITIZE=1`
+ * for the out-of-bounds half; without the sanitizer a canary window checks
  * that nothing else was written.
  *
  * The library reports each kind of warning once per process; every case
@@ -380,7 +380,7 @@ static void fuzz_loop(void)
     winclose(gid);
     /* and the library still draws correctly in a new window */
     gid = fx_window(20, 20, 0);
-    robust_blank();
+    rb_blank();
     rectfi(0, 0, 9, 9);
     CHECK(fx_drawn() == 100, "after the fuzz rectfi(0,0,9,9) draws 100 pixels "
           "(%ld)", fx_drawn());
@@ -390,5 +390,5 @@ static void fuzz_loop(void)
 int main(void)
 {
     CHILD_RUN(fuzz_loop);
-    return test_finish() || robust_any_child_failed;
+    return test_finish() || rb_any_child_failed;
 }

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_robust_misuse.c - never crash, never write out of bounds, whatever the
- * program does (docs/design.md, "Errors"): calls before winopen, misused
+ * test_robust_misuse.c - never crash, never write out of bounds, whatever
+ * the program does (docs/design.md, "Errors"): calls before winopen, misused
  * calls and unknown tokens (one warning each, naming the call, then
  * ignored), NaN, infinities, 1e30, w <= 0, huge viewports, huge and
  * degenerate polygons, lines and points, and a fixed-seed fuzz loop of
- * random primitives and state changes.  Run it under `make test SANITIZE=1` for
- * the out-of-bounds half; without the sanitizer a canary window checks
+ * random primitives and state changes.  Run it under `make test SANITIZE=1`
+ * for the out-of-bounds half; without the sanitizer a canary window checks
  * that nothing else was written.
  *
  * The library reports each kind of warning once per process; every case
@@ -181,7 +181,7 @@ static struct misuse_result thrice(void (*f)(void))
               "(%ld)", #fn, r_.counted);                                    \
     } while (0)
 
-static void m_vertex_outside(void) { robust_vtx4(5, 5, 0, 1); }
+static void m_vertex_outside(void) { rb_vtx4(5, 5, 0, 1); }
 static void m_pdr_no_pmv(void) { pdr(10, 10, 0); }
 static void m_pclos_no_pmv(void) { pclos(); }
 static void m_endpolygon_alone(void) { endpolygon(); }
@@ -244,7 +244,7 @@ static void misuse_one_warning_each(void)
     EXPECT_ONE(m_linewidth_bad, "linewidth");
     CHECK(getlwidth() == 1, "linewidth(0) ignored");
     /* The ignored calls left a working state: this still draws. */
-    robust_blank();
+    rb_blank();
     rectfi(2, 2, 5, 5);
     CHECK(fx_drawn() == 16, "after the misuse rectfi still draws 4x4 (%ld)",
           fx_drawn());
@@ -292,5 +292,5 @@ int main(void)
     CHILD_RUN(before_winopen);
     CHILD_RUN(misuse_one_warning_each);
     CHILD_RUN(matrix_stack_overflow);
-    return test_finish() || robust_any_child_failed;
+    return test_finish() || rb_any_child_failed;
 }

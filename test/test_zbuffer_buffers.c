@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * test_zbuffer_buffers.c - hidden surfaces and the framebuffer (docs/design.md,
- * "Depth"): drawing-order independence with the z-buffer, every
- * zfunction, zwritemask, lsetdepth, czclear/zclear, getgdesc's z range,
- * backface/frontface (thesis III.B, Figure 3.3), front and back buffers,
- * lrectread/lrectwrite packing, colour-map mode and the clear area.
+ * test_zbuffer_buffers.c - hidden surfaces and the framebuffer
+ * (docs/design.md, "Depth"): drawing-order independence with the z-buffer,
+ * every zfunction, zwritemask, lsetdepth, czclear/zclear, getgdesc's z
+ * range, backface/frontface (thesis III.B, Figure 3.3), front and back
+ * buffers, lrectread/lrectwrite packing, colour-map mode and the clear area.
  *
  * Expected z values come from the projection worked out in double
  * precision in the test; expected pictures from drawing each polygon
@@ -29,9 +29,9 @@ static void tri2(double ax, double ay, double bx, double by, double cx,
                  double cy)
 {
     bgnpolygon();
-    zbuffer_vtx3(ax, ay, 0);
-    zbuffer_vtx3(bx, by, 0);
-    zbuffer_vtx3(cx, cy, 0);
+    zb_vtx3(ax, ay, 0);
+    zb_vtx3(bx, by, 0);
+    zb_vtx3(cx, cy, 0);
     endpolygon();
 }
 
@@ -40,10 +40,10 @@ static void ccw(void) { tri2(10, 10, 50, 10, 30, 50); }
 static void bow_tie(void)
 {
     bgnpolygon();
-    zbuffer_vtx3(10, 10, 0);
-    zbuffer_vtx3(30, 30, 0);
-    zbuffer_vtx3(30, 10, 0);
-    zbuffer_vtx3(10, 30, 0);
+    zb_vtx3(10, 10, 0);
+    zb_vtx3(30, 30, 0);
+    zb_vtx3(30, 10, 0);
+    zb_vtx3(10, 30, 0);
     endpolygon();
 }
 static void cw(void) { tri2(10, 10, 30, 50, 50, 10); }
@@ -145,7 +145,7 @@ static void face(const double v[4][3], unsigned color)
     cpack(color);
     bgnpolygon();
     for (int i = 0; i < 4; i++)
-        zbuffer_vtx3(v[i][0], v[i][1], v[i][2]);
+        zb_vtx3(v[i][0], v[i][1], v[i][2]);
     endpolygon();
 }
 
@@ -186,7 +186,7 @@ static unsigned *scene(int zb, int box_first)
 {
     unsigned *img = malloc(sizeof *img * 64 * 64);
     zbuffer(zb);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     if (box_first) {
         box();
         ground();
@@ -209,12 +209,12 @@ static void figure_3_3_drawing_order(void)
     /* The box alone, its back faces drawn last: without backface they
      * cover the front, with it the front shows. */
     zbuffer(FALSE);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     box();
     CHECK(fx_draw_pixels()[32 * 64 + 32] == BACK, "no backface: the back face "
           "drawn last shows (%08x)", fx_draw_pixels()[32 * 64 + 32]);
     backface(TRUE);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     box();
     CHECK(fx_draw_pixels()[32 * 64 + 32] == FRONT, "backface: the front shows "
           "(%08x)", fx_draw_pixels()[32 * 64 + 32]);
@@ -416,7 +416,7 @@ static void clear_area(void)
                                 : (x >= 8 && x <= 15 && y >= 4 && y <= 11)
                                       ? 0xff00ff00u
                                       : 0xff0000ffu;
-            bad += zbuffer_read_rgba(x, y) != want;
+            bad += zb_read_rgba(x, y) != want;
         }
     CHECK(bad == 0, "clear fills the viewport, then the screen mask only "
           "(%ld pixels wrong)", bad);
@@ -425,8 +425,8 @@ static void clear_area(void)
     czclear(0xff000000, 100);
     scrmask(2, 3, 2, 3);
     zclear();
-    CHECK(zbuffer_read_z(2, 2) == getgdesc(GD_ZMAX) && zbuffer_read_z(3, 3) ==
-              getgdesc(GD_ZMAX) && zbuffer_read_z(4, 4) == 100 && zbuffer_read_z(1, 2) == 100,
+    CHECK(zb_read_z(2, 2) == getgdesc(GD_ZMAX) && zb_read_z(3, 3) ==
+              getgdesc(GD_ZMAX) && zb_read_z(4, 4) == 100 && zb_read_z(1, 2) == 100,
           "zclear inside the screen mask only");
     winclose(gid);
 }

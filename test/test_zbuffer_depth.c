@@ -26,10 +26,10 @@
 static void quad_z(double x0, double y0, double x1, double y1, double z)
 {
     bgnpolygon();
-    zbuffer_vtx3(x0, y0, z);
-    zbuffer_vtx3(x1, y0, z);
-    zbuffer_vtx3(x1, y1, z);
-    zbuffer_vtx3(x0, y1, z);
+    zb_vtx3(x0, y0, z);
+    zb_vtx3(x1, y0, z);
+    zb_vtx3(x1, y1, z);
+    zb_vtx3(x0, y1, z);
     endpolygon();
 }
 
@@ -47,7 +47,7 @@ static void draw_tri(const struct tri *t)
     cpack(t->color);
     bgnpolygon();
     for (int v = 0; v < 3; v++)
-        zbuffer_vtx3(t->x[v], t->y[v], t->z[v]);
+        zb_vtx3(t->x[v], t->y[v], t->z[v]);
     endpolygon();
 }
 
@@ -73,7 +73,7 @@ static void zbuffer_order_independence(void)
     zbuffer(TRUE);
     /* Each triangle alone: its coverage and z per pixel. */
     for (int k = 0; k < NTRI; k++) {
-        zbuffer_clear_all(0);
+        zb_clear_all(0);
         draw_tri(&t[k]);
         memcpy(zs[k], fx_zbuf(), sizeof zs[k]);
         memcpy(cover[k], fx_draw_pixels(), sizeof cover[k]);
@@ -112,7 +112,7 @@ static void zbuffer_order_independence(void)
                 perm[k] = perm[j];
                 perm[j] = tmp;
             }
-        zbuffer_clear_all(0);
+        zb_clear_all(0);
         for (int k = 0; k < NTRI; k++)
             draw_tri(&t[perm[k]]);
         for (int i = 0; i < ZW * ZW; i++) {
@@ -137,11 +137,11 @@ static void zbuffer_order_independence(void)
     }
     /* Without the z-buffer the order shows. */
     zbuffer(FALSE);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     for (int k = 0; k < NTRI; k++)
         draw_tri(&t[k]);
     memcpy(first, fx_draw_pixels(), sizeof first);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     for (int k = NTRI - 1; k >= 0; k--)
         draw_tri(&t[k]);
     {
@@ -188,13 +188,13 @@ static void zfunction_case(int both)
     if (both)
         frontbuffer(TRUE);
     zbuffer(TRUE);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     quad_z(4, 4, 27, 27, 0.0);
-    za = zbuffer_read_z(10, 10);
+    za = zb_read_z(10, 10);
     for (int r = 0; r < 3; r++) {
-        zbuffer_clear_all(0);
+        zb_clear_all(0);
         quad_z(16, 16, 39, 39, zb[r]);
-        zbv[r] = zbuffer_read_z(30, 30);
+        zbv[r] = zb_read_z(30, 30);
     }
     CHECK(zbv[0] < za && zbv[1] == za && zbv[2] > za,
           "test setup: user z 0.5 / 0 / -0.5 must be nearer / level / "
@@ -205,14 +205,14 @@ static void zfunction_case(int both)
             irisgl_framebuffer fb;
             long z_over, z_alone;
             zfunction(ZF_LEQUAL);
-            zbuffer_clear_all(0);
+            zb_clear_all(0);
             cpack(ca);
             quad_z(4, 4, 27, 27, 0.0);
             zfunction(f);
             cpack(cb);
             quad_z(16, 16, 39, 39, zb[r]);
-            z_over = zbuffer_read_z(20, 20);
-            z_alone = zbuffer_read_z(35, 35);
+            z_over = zb_read_z(20, 20);
+            z_alone = zb_read_z(35, 35);
             irisgl_get_framebuffer(&fb);
             for (int k = 0; k < (both ? 2 : 1); k++) {
                 const unsigned *p = k ? fb.back : fb.front;
@@ -244,26 +244,26 @@ static void zwritemask_tests_only(void)
     long gid = fx_window(48, 48, 0);
     long za, zb;
     zbuffer(TRUE);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     cpack(0xff0000ff);
     quad_z(4, 4, 40, 40, -0.5);             /* A, far */
-    za = zbuffer_read_z(20, 20);
+    za = zb_read_z(20, 20);
     zwritemask(0);
     cpack(0xff00ff00);
     quad_z(10, 10, 30, 30, 0.5);            /* B, near: drawn, z kept */
-    CHECK(zbuffer_read_rgba(20, 20) == 0xff00ff00u, "zwritemask(0): B still tested "
+    CHECK(zb_read_rgba(20, 20) == 0xff00ff00u, "zwritemask(0): B still tested "
           "and drawn");
-    CHECK(zbuffer_read_z(20, 20) == za, "zwritemask(0): z not written (%ld, A had "
-          "%ld)", zbuffer_read_z(20, 20), za);
+    CHECK(zb_read_z(20, 20) == za, "zwritemask(0): z not written (%ld, A had "
+          "%ld)", zb_read_z(20, 20), za);
     cpack(0xffff0000);
     quad_z(10, 10, 30, 30, -0.8);           /* behind A: still tested */
-    CHECK(zbuffer_read_rgba(20, 20) == 0xff00ff00u, "zwritemask(0): a polygon "
+    CHECK(zb_read_rgba(20, 20) == 0xff00ff00u, "zwritemask(0): a polygon "
           "behind A fails the test");
     zwritemask(0xffffff);
     cpack(0xffffff00);
     quad_z(12, 12, 28, 28, 0.0);            /* C between A and B */
-    zb = zbuffer_read_z(20, 20);
-    CHECK(zbuffer_read_rgba(20, 20) == 0xffffff00u, "C (between) wins over B, whose "
+    zb = zb_read_z(20, 20);
+    CHECK(zb_read_rgba(20, 20) == 0xffffff00u, "C (between) wins over B, whose "
           "z was never written");
     CHECK(zb < za, "zwritemask(0xffffff): C's z written");
     winclose(gid);
@@ -289,23 +289,23 @@ static void lsetdepth_mapping(void)
     ortho(-0.5f, 31.5f, -0.5f, 31.5f, 1.0f, 10.0f);
     zbuffer(TRUE);
     /* the default maps near/far onto GD_ZMIN/GD_ZMAX */
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     quad_z(0, 0, 10, 31, zn);
     quad_z(11, 0, 20, 31, zm);
     quad_z(21, 0, 31, 31, zf);
-    CHECK_NEAR(zbuffer_read_z(5, 5), stored(ortho_ndc(zn), -8388608, 8388607), 8,
+    CHECK_NEAR(zb_read_z(5, 5), stored(ortho_ndc(zn), -8388608, 8388607), 8,
                "default: the near plane at GD_ZMIN");
-    CHECK_NEAR(zbuffer_read_z(15, 5), 0, 8, "default: the middle at 0");
-    CHECK_NEAR(zbuffer_read_z(25, 5), stored(ortho_ndc(zf), -8388608, 8388607), 8,
+    CHECK_NEAR(zb_read_z(15, 5), 0, 8, "default: the middle at 0");
+    CHECK_NEAR(zb_read_z(25, 5), stored(ortho_ndc(zf), -8388608, 8388607), 8,
                "default: the far plane at GD_ZMAX");
     lsetdepth(-1000, 50000);
-    zbuffer_clear_all(0);
+    zb_clear_all(0);
     quad_z(0, 0, 10, 31, zn);
     quad_z(11, 0, 20, 31, zm);
     quad_z(21, 0, 31, 31, zf);
-    CHECK_NEAR(zbuffer_read_z(5, 5), -1000, 2, "lsetdepth(-1000, 50000): near");
-    CHECK_NEAR(zbuffer_read_z(15, 5), 24500, 2, "lsetdepth(-1000, 50000): middle");
-    CHECK_NEAR(zbuffer_read_z(25, 5), 50000, 2, "lsetdepth(-1000, 50000): far");
+    CHECK_NEAR(zb_read_z(5, 5), -1000, 2, "lsetdepth(-1000, 50000): near");
+    CHECK_NEAR(zb_read_z(15, 5), 24500, 2, "lsetdepth(-1000, 50000): middle");
+    CHECK_NEAR(zb_read_z(25, 5), 50000, 2, "lsetdepth(-1000, 50000): far");
     /* Reversed: near is the largest value; with ZF_GEQUAL and z cleared
      * to the far value 0, near still hides far in either order. */
     lsetdepth(0x7fffff, 0);
@@ -320,11 +320,11 @@ static void lsetdepth_mapping(void)
             quad_z(near_one ? 4 : 10, 4, near_one ? 20 : 26, 20,
                    near_one ? -2.0 : -8.0);
         }
-        CHECK(zbuffer_read_rgba(15, 10) == 0xff0000ff, "reversed depth, order %d: "
-              "near wins (%08x)", order, zbuffer_read_rgba(15, 10));
-        CHECK(zbuffer_read_rgba(24, 10) == 0xff00ff00 && zbuffer_read_rgba(6, 10) ==
+        CHECK(zb_read_rgba(15, 10) == 0xff0000ff, "reversed depth, order %d: "
+              "near wins (%08x)", order, zb_read_rgba(15, 10));
+        CHECK(zb_read_rgba(24, 10) == 0xff00ff00 && zb_read_rgba(6, 10) ==
                   0xff0000ff, "reversed depth: both drawn where alone");
-        CHECK_NEAR(zbuffer_read_z(15, 10), stored(ortho_ndc(-2.0), 0x7fffff, 0), 2,
+        CHECK_NEAR(zb_read_z(15, 10), stored(ortho_ndc(-2.0), 0x7fffff, 0), 2,
                    "reversed depth: the near polygon's z");
     }
     zfunction(ZF_LEQUAL);

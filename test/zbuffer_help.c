@@ -13,13 +13,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-void zbuffer_vtx3(double x, double y, double z)
+void zb_vtx3(double x, double y, double z)
 {
     float v[3] = { (float)x, (float)y, (float)z };
     v3f(v);
 }
 
-long zbuffer_read_z(int x, int y)
+long zb_read_z(int x, int y)
 {
     unsigned long v = 0;
     long src = SRC_ZBUFFER;
@@ -30,7 +30,7 @@ long zbuffer_read_z(int x, int y)
     return (long)(int32_t)(uint32_t)v;
 }
 
-unsigned zbuffer_read_rgba(int x, int y)
+unsigned zb_read_rgba(int x, int y)
 {
     unsigned long v = 0;
     lrectread((Screencoord)x, (Screencoord)y, (Screencoord)x, (Screencoord)y,
@@ -38,7 +38,7 @@ unsigned zbuffer_read_rgba(int x, int y)
     return (unsigned)(v & 0xffffffffUL);
 }
 
-void zbuffer_clear_all(unsigned rgba)
+void zb_clear_all(unsigned rgba)
 {
     cpack(rgba);
     clear();

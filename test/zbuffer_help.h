@@ -7,12 +7,12 @@
 
 #include "glfix.h"
 
-void zbuffer_vtx3(double x, double y, double z);
+void zb_vtx3(double x, double y, double z);
 
-long zbuffer_read_z(int x, int y);
+long zb_read_z(int x, int y);
 
-unsigned zbuffer_read_rgba(int x, int y);
+unsigned zb_read_rgba(int x, int y);
 
-void zbuffer_clear_all(unsigned rgba);
+void zb_clear_all(unsigned rgba);
 
 #endif
