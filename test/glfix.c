@@ -134,6 +134,26 @@ long fx_count_not(unsigned value)
     return n;
 }
 
+/* ---- vertices ---------------------------------------------------------- */
+
+void fx_vtx2(double x, double y)
+{
+    float v[2] = { (float)x, (float)y };
+    v2f(v);
+}
+
+void fx_vtx3(double x, double y, double z)
+{
+    float v[3] = { (float)x, (float)y, (float)z };
+    v3f(v);
+}
+
+void fx_vtx4(double x, double y, double z, double w)
+{
+    float v[4] = { (float)x, (float)y, (float)z, (float)w };
+    v4f(v);
+}
+
 /* ---- the draw buffer ---------------------------------------------------- */
 
 static irisgl_framebuffer current_fb(void)

@@ -66,6 +66,14 @@ int fx_distinct(int x0, int y0, int x1, int y1, unsigned *first);
 /* Number of pixels of the visible buffer different from value. */
 long fx_count_not(unsigned value);
 
+/* ---- vertices ---------------------------------------------------------- */
+
+/* v2f, v3f and v4f of doubles, for cases that work out their coordinates
+ * in double precision. */
+void fx_vtx2(double x, double y);
+void fx_vtx3(double x, double y, double z);
+void fx_vtx4(double x, double y, double z, double w);
+
 /* ---- the draw buffer ---------------------------------------------------- */
 
 /* The current window's pixels: the buffer being drawn (the back buffer

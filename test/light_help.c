@@ -48,20 +48,14 @@ void lt_nrm(double x, double y, double z)
     n3f(n);
 }
 
-void lt_vtx(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
-
 /* The vertices of the square -2..2 at depth z (pixels 8..23 at 4 pixels
  * a unit), counter-clockwise. */
 void lt_square_vertices(double z)
 {
-    lt_vtx(-2, -2, z);
-    lt_vtx(2, -2, z);
-    lt_vtx(2, 2, z);
-    lt_vtx(-2, 2, z);
+    fx_vtx3(-2, -2, z);
+    fx_vtx3(2, -2, z);
+    fx_vtx3(2, 2, z);
+    fx_vtx3(-2, 2, z);
 }
 
 /* That square in z = 0 with one normal given before its first vertex. */

@@ -36,8 +36,6 @@ void lt_bind(short mat, short lm, short light);
 
 void lt_nrm(double x, double y, double z);
 
-void lt_vtx(double x, double y, double z);
-
 /* The vertices of the square -2..2 at depth z (pixels 8..23 at 4 pixels
  * a unit), counter-clockwise. */
 void lt_square_vertices(double z);

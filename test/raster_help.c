@@ -15,18 +15,12 @@
 
 /* ---- helpers ------------------------------------------------------------ */
 
-void rt_vtx(double x, double y)
-{
-    float v[2] = { (float)x, (float)y };
-    v2f(v);
-}
-
 /* A bgnpolygon in user coordinates (xy pairs). */
 void rt_polygon_user(const double *xy, int n)
 {
     bgnpolygon();
     for (int i = 0; i < n; i++)
-        rt_vtx(xy[2 * i], xy[2 * i + 1]);
+        fx_vtx2(xy[2 * i], xy[2 * i + 1]);
     endpolygon();
 }
 

@@ -13,8 +13,6 @@
 
 /* ---- helpers ------------------------------------------------------------ */
 
-void rt_vtx(double x, double y);
-
 /* A bgnpolygon in user coordinates (xy pairs). */
 void rt_polygon_user(const double *xy, int n);
 

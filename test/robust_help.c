@@ -16,12 +16,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-void rb_vtx4(double x, double y, double z, double w)
-{
-    float v[4] = { (float)x, (float)y, (float)z, (float)w };
-    v4f(v);
-}
-
 void rb_blank(void)
 {
     cpack(0);

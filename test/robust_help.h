@@ -9,8 +9,6 @@
 #include "glfix.h"
 #include "harness.h"
 
-void rb_vtx4(double x, double y, double z, double w);
-
 void rb_blank(void);
 
 /* Every case runs in a child process with a watchdog, so a case that

@@ -26,18 +26,6 @@
 
 static const double PI = 3.14159265358979323846;
 
-static void vtx3(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
-
-static void vtx4(double x, double y, double z, double w)
-{
-    float v[4] = { (float)x, (float)y, (float)z, (float)w };
-    v4f(v);
-}
-
 static void col3(double r, double g, double b)
 {
     float c[3] = { (float)r, (float)g, (float)b };
@@ -62,9 +50,9 @@ static void clear_all(void)
 static void near_ab(void)
 {
     col3(1, 0, 0);
-    vtx3(-1, -1, -3);
+    fx_vtx3(-1, -1, -3);
     col3(0, 1, 0);
-    vtx3(1, -1, -3);
+    fx_vtx3(1, -1, -3);
 }
 
 static void near_plane_against_hand_clipped(void)
@@ -81,7 +69,7 @@ static void near_plane_against_hand_clipped(void)
     bgnpolygon();
     near_ab();
     col3(0, 0, 1);
-    vtx3(0, -0.5, 1);
+    fx_vtx3(0, -0.5, 1);
     endpolygon();
     got = fx_copy_pixels();
     zgot = fx_copy_z();
@@ -89,9 +77,9 @@ static void near_plane_against_hand_clipped(void)
     bgnpolygon();
     near_ab();
     col3(0, 0.5, 0.5);
-    vtx3(0.5, -0.75, -1.0000001);
+    fx_vtx3(0.5, -0.75, -1.0000001);
     col3(0.5, 0, 0.5);
-    vtx3(-0.5, -0.75, -1.0000001);
+    fx_vtx3(-0.5, -0.75, -1.0000001);
     endpolygon();
     want = fx_copy_pixels();
     zwant = fx_copy_z();
@@ -167,8 +155,8 @@ static void near_plane_line(void)
     clear();
     cpack(0xffffffff);
     bgnline();
-    vtx3(0, -0.4, -3);
-    vtx3(0, -0.4, 1);
+    fx_vtx3(0, -0.4, -3);
+    fx_vtx3(0, -0.4, 1);
     endline();
     a = fx_copy_pixels();
     for (int y = 0; y < 64; y++)
@@ -207,16 +195,16 @@ static void fully_outside_each_side(void)
     for (int t = 0; t < 7; t++) {
         bgnpolygon();
         for (int v = 0; v < 3; v++)
-            vtx3(tris[t][3 * v], tris[t][3 * v + 1], tris[t][3 * v + 2]);
+            fx_vtx3(tris[t][3 * v], tris[t][3 * v + 1], tris[t][3 * v + 2]);
         endpolygon();
         CHECK(fx_drawn() == 0, "triangle outside %s: %ld pixels drawn",
               names[t], fx_drawn());
     }
     /* a control: the same colour inside is drawn */
     bgnpolygon();
-    vtx3(-1, -1, -5);
-    vtx3(1, -1, -5);
-    vtx3(0, 1, -5);
+    fx_vtx3(-1, -1, -5);
+    fx_vtx3(1, -1, -5);
+    fx_vtx3(0, 1, -5);
     endpolygon();
     CHECK(fx_drawn() > 50, "control triangle inside: %ld pixels", fx_drawn());
     winclose(gid);
@@ -232,16 +220,16 @@ static void outside_past_a_corner(void)
     clear();
     cpack(0xffffffff);
     bgnpolygon();
-    vtx3(-3, 61.5, 0);
-    vtx3(4, 68.5, 0);
-    vtx3(-20, 90, 0);
+    fx_vtx3(-3, 61.5, 0);
+    fx_vtx3(4, 68.5, 0);
+    fx_vtx3(-20, 90, 0);
     endpolygon();
     CHECK(fx_drawn() == 0, "past the corner: %ld pixels drawn", fx_drawn());
     /* moved 1 px down-right it covers the corner pixel (0,63) */
     bgnpolygon();
-    vtx3(-2, 60.5, 0);
-    vtx3(5, 67.5, 0);
-    vtx3(-19, 89, 0);
+    fx_vtx3(-2, 60.5, 0);
+    fx_vtx3(5, 67.5, 0);
+    fx_vtx3(-19, 89, 0);
     endpolygon();
     CHECK(fx_drawn() >= 1 && fx_draw_pixels()[63 * 64] != 0,
           "moved over the corner: %ld pixels", fx_drawn());
@@ -257,39 +245,39 @@ static void w_not_positive(void)
     /* (x, y, 0, -1) is the point (-x, -y) projectively, but w < 0 is
      * outside the view volume: nothing. */
     bgnpolygon();
-    vtx4(-10, -10, 0, -1);
-    vtx4(-50, -10, 0, -1);
-    vtx4(-30, -50, 0, -1);
+    fx_vtx4(-10, -10, 0, -1);
+    fx_vtx4(-50, -10, 0, -1);
+    fx_vtx4(-30, -50, 0, -1);
     endpolygon();
     CHECK(fx_drawn() == 0, "all w = -1: %ld pixels drawn", fx_drawn());
     bgnpolygon();
-    vtx4(10, 10, 0, 0);
-    vtx4(50, 10, 0, 0);
-    vtx4(30, 50, 0, 0);
+    fx_vtx4(10, 10, 0, 0);
+    fx_vtx4(50, 10, 0, 0);
+    fx_vtx4(30, 50, 0, 0);
     endpolygon();
     CHECK(fx_drawn() == 0, "all w = 0: %ld pixels drawn", fx_drawn());
     bgnpolygon();
-    vtx4(10, 10, 0, 0);
-    vtx4(-50, -10, 0, -2);
-    vtx4(30, 50, 0, -1e-9);
-    vtx4(0, 0, 0, -0.0);
+    fx_vtx4(10, 10, 0, 0);
+    fx_vtx4(-50, -10, 0, -2);
+    fx_vtx4(30, 50, 0, -1e-9);
+    fx_vtx4(0, 0, 0, -0.0);
     endpolygon();
     CHECK(fx_drawn() == 0, "w = 0 and w < 0 mixed: %ld pixels drawn", fx_drawn());
     /* All vertices behind the eye in a perspective view. */
     perspective(900, 1.0f, 1.0f, 100.0f);
     bgnpolygon();
-    vtx3(-1, -1, 3);
-    vtx3(1, -1, 3);
-    vtx3(0, 1, 3);
+    fx_vtx3(-1, -1, 3);
+    fx_vtx3(1, -1, 3);
+    fx_vtx3(0, 1, 3);
     endpolygon();
     CHECK(fx_drawn() == 0, "triangle behind the eye: %ld pixels drawn",
           fx_drawn());
     bgnline();
-    vtx3(-1, -1, 3);
-    vtx3(1, 1, 2);
+    fx_vtx3(-1, -1, 3);
+    fx_vtx3(1, 1, 2);
     endline();
     bgnpoint();
-    vtx3(0.1, 0.1, 2);
+    fx_vtx3(0.1, 0.1, 2);
     endpoint();
     CHECK(fx_drawn() == 0, "line and point behind the eye: %ld pixels",
           fx_drawn());
@@ -301,9 +289,9 @@ static void w_not_positive(void)
     clear();
     cpack(0xffffffff);
     bgnpolygon();
-    vtx4(10, 10, 0, 1);
-    vtx4(1, 0, 0, 0);
-    vtx4(10, 20, 0, 1);
+    fx_vtx4(10, 10, 0, 1);
+    fx_vtx4(1, 0, 0, 0);
+    fx_vtx4(10, 20, 0, 1);
     endpolygon();
     {
         long bad = 0;
@@ -342,11 +330,11 @@ static void ocean_case(double fovy_deg, double far, double D, int W, int H)
     zclear();
     bgnpolygon();
     cpack(0xffff8000);
-    vtx3(-1e5, 0, 1e3);
-    vtx3(1e5, 0, 1e3);
+    fx_vtx3(-1e5, 0, 1e3);
+    fx_vtx3(1e5, 0, 1e3);
     cpack(0xffffc080);
-    vtx3(1e5, 0, -D);
-    vtx3(-1e5, 0, -D);
+    fx_vtx3(1e5, 0, -D);
+    fx_vtx3(-1e5, 0, -D);
     endpolygon();
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
@@ -409,7 +397,7 @@ static void draw_ground_mesh(double y0, double x0, double x1, double z0,
             for (int q = 0; q < 2; q++) {
                 bgnpolygon();
                 for (int v = 0; v < 3; v++)
-                    vtx3(gx[t[q][v]], y0, gz[t[q][v]]);
+                    fx_vtx3(gx[t[q][v]], y0, gz[t[q][v]]);
                 endpolygon();
             }
         }

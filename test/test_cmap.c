@@ -32,18 +32,6 @@ static unsigned stored(int x, int y)
     return fx_draw_pixels()[(size_t)y * w + x];
 }
 
-static void vert2(double x, double y)
-{
-    float v[2] = { (float)x, (float)y };
-    v2f(v);
-}
-
-static void vert3(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
-
 static void mapcolor_recolours_drawing(void)
 {
     long gid = cmap_window(16, 16);
@@ -90,13 +78,13 @@ static void gouraud_interpolates_indices(void)
      * centre i is at 2i + 1 of the 128-index rise, an integer. */
     bgnpolygon();
     color(100);
-    vert2(-0.5, -0.5);
+    fx_vtx2(-0.5, -0.5);
     color(228);
-    vert2(63.5, -0.5);
+    fx_vtx2(63.5, -0.5);
     color(228);
-    vert2(63.5, 7.5);
+    fx_vtx2(63.5, 7.5);
     color(100);
-    vert2(-0.5, 7.5);
+    fx_vtx2(-0.5, 7.5);
     endpolygon();
     for (int y = 0; y < 8; y++)
         for (int x = 0; x < 64; x++)
@@ -109,9 +97,9 @@ static void gouraud_interpolates_indices(void)
     clear();
     bgnline();
     color(10);
-    vert2(0, 3);
+    fx_vtx2(0, 3);
     color(30);
-    vert2(20, 3);
+    fx_vtx2(20, 3);
     endline();
     bad = 0;
     for (int x = 0; x <= 20; x++)
@@ -123,11 +111,11 @@ static void gouraud_interpolates_indices(void)
     shademodel(FLAT);
     bgnpolygon();
     color(7);
-    vert2(30, 0);
+    fx_vtx2(30, 0);
     color(8);
-    vert2(40, 0);
+    fx_vtx2(40, 0);
     color(9);
-    vert2(40, 5);
+    fx_vtx2(40, 5);
     endpolygon();
     CHECK(stored(38, 1) == 9, "flat polygon takes the last index: %u",
           stored(38, 1));
@@ -152,15 +140,15 @@ static void depthcue_maps_z(void)
     color(3);                       /* ignored while cueing */
     for (int k = 0; k < 5; k++) {
         bgnpoint();
-        vert3(2 + 2 * k, 1, zs[k]);
+        fx_vtx3(2 + 2 * k, 1, zs[k]);
         endpoint();
         CHECK(stored(2 + 2 * k, 1) == want[k], "point at z %g: index %u, "
               "want %u", zs[k], stored(2 + 2 * k, 1), want[k]);
     }
     /* A line from z = 1 to z = -1 over 32 steps: 80 - 2k at pixel k. */
     bgnline();
-    vert3(0, 4, 1.0);
-    vert3(32, 4, -1.0);
+    fx_vtx3(0, 4, 1.0);
+    fx_vtx3(32, 4, -1.0);
     endline();
     for (int x = 0; x <= 32; x += 4)
         CHECK(stored(x, 4) == (unsigned)(80 - 2 * x), "cued line pixel %d: "
@@ -169,7 +157,7 @@ static void depthcue_maps_z(void)
      * the nearer half puts z <= 0 at the low index. */
     lshaderange(16, 80, zmin, zmin + (zmax - zmin) / 2);
     bgnpoint();
-    vert3(30, 1, -0.75);
+    fx_vtx3(30, 1, -0.75);
     endpoint();
     CHECK(stored(30, 1) == 16, "beyond zfar is lowindex: %u", stored(30, 1));
     depthcue(FALSE);
@@ -185,7 +173,7 @@ static void rgb_depthcue(void)
     lRGBrange(0, 0, 0, 200, 100, 50, getgdesc(GD_ZMIN), getgdesc(GD_ZMAX));
     depthcue(TRUE);
     bgnpoint();
-    vert3(3, 3, 0.0);               /* halfway: half the max colour */
+    fx_vtx3(3, 3, 0.0);               /* halfway: half the max colour */
     endpoint();
     depthcue(FALSE);
     v = fx_draw_pixels()[3 * 8 + 3];

@@ -19,12 +19,6 @@
 
 static const double PI = 3.14159265358979323846;
 
-static void vtx3(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
-
 static void nrm3(double x, double y, double z)
 {
     float n[3] = { (float)x, (float)y, (float)z };
@@ -110,7 +104,7 @@ static void sphere(double cx, double cy, double cz, double r, int nlat,
                 double nx = cos(t[k]) * cos(p[k]), ny = sin(t[k]);
                 double nz = -cos(t[k]) * sin(p[k]);
                 nrm3(nx, ny, nz);
-                vtx3(cx + r * nx, cy + r * ny, cz + r * nz);
+                fx_vtx3(cx + r * nx, cy + r * ny, cz + r * nz);
             }
             endpolygon();
         }
@@ -177,31 +171,31 @@ static void intersecting_pair(void)
      * cutting both */
     bgnpolygon();
     cpack(0xff2020e0);
-    vtx3(-3, -2, 0);
+    fx_vtx3(-3, -2, 0);
     cpack(0xff20e0e0);
-    vtx3(3, -2, 0);
+    fx_vtx3(3, -2, 0);
     cpack(0xff2080e0);
-    vtx3(3, 2, 0);
+    fx_vtx3(3, 2, 0);
     cpack(0xff2020a0);
-    vtx3(-3, 2, 0);
+    fx_vtx3(-3, 2, 0);
     endpolygon();
     bgnpolygon();
     cpack(0xffe02020);
-    vtx3(0, -2.5, -3);
+    fx_vtx3(0, -2.5, -3);
     cpack(0xffe0e020);
-    vtx3(0, -2.5, 3);
+    fx_vtx3(0, -2.5, 3);
     cpack(0xffe08020);
-    vtx3(0, 2.5, 3);
+    fx_vtx3(0, 2.5, 3);
     cpack(0xffa02020);
-    vtx3(0, 2.5, -3);
+    fx_vtx3(0, 2.5, -3);
     endpolygon();
     bgnpolygon();
     cpack(0xff20e020);
-    vtx3(-3, 0.5, -2);
+    fx_vtx3(-3, 0.5, -2);
     cpack(0xff80ff80);
-    vtx3(3, -1.5, 1.5);
+    fx_vtx3(3, -1.5, 1.5);
     cpack(0xff108010);
-    vtx3(-1, 1.5, 3);
+    fx_vtx3(-1, 1.5, 3);
     endpolygon();
     golden("zbuffer_pair", 2);
     winclose(gid);
@@ -220,7 +214,7 @@ static void concave_polygons(void)
     for (int i = 0; i < 6; i++) {
         cpack(0xff000000u | (i & 1 ? 0xff : 0x30) | (i & 2 ? 0xff00 : 0x3000) |
               (i & 4 ? 0xff0000 : 0x300000));
-        vtx3(L[i][0], L[i][1], 0);
+        fx_vtx3(L[i][0], L[i][1], 0);
     }
     endpolygon();
     /* a seven-pointed star {7/3}: even-odd leaves holes */
@@ -228,7 +222,7 @@ static void concave_polygons(void)
     for (int i = 0; i < 7; i++) {
         double a = PI / 2 + 2 * PI * 3 * i / 7;
         cpack(i & 1 ? 0xff40c0ff : 0xff2040ff);
-        vtx3(92 + 30 * cos(a), 92 + 30 * sin(a), 0);
+        fx_vtx3(92 + 30 * cos(a), 92 + 30 * sin(a), 0);
     }
     endpolygon();
     /* a U, old style, flat */
@@ -246,13 +240,13 @@ static void concave_polygons(void)
     /* a comb with many teeth */
     cpack(0xff8080ff);
     bgnpolygon();
-    vtx3(8, 70, 0);
-    vtx3(56, 70, 0);
+    fx_vtx3(8, 70, 0);
+    fx_vtx3(56, 70, 0);
     for (int t = 0; t < 6; t++) {
-        vtx3(56 - t * 8, 120, 0);
-        vtx3(52 - t * 8, 80, 0);
+        fx_vtx3(56 - t * 8, 120, 0);
+        fx_vtx3(52 - t * 8, 80, 0);
     }
-    vtx3(8, 120, 0);
+    fx_vtx3(8, 120, 0);
     endpolygon();
     golden("concave", 2);
     winclose(gid);
@@ -269,18 +263,18 @@ static void lines(void)
         double a = 2 * PI * i / 24;
         bgnline();
         cpack(0xffffffff);
-        vtx3(64, 64, 0);
+        fx_vtx3(64, 64, 0);
         cpack(0xff000000u | (unsigned)(i * 10) | (255u - i * 10) << 16 | 0x8000);
-        vtx3(64 + 58 * cos(a), 64 + 58 * sin(a), 0);
+        fx_vtx3(64 + 58 * cos(a), 64 + 58 * sin(a), 0);
         endline();
     }
     /* a closed square and wide lines */
     cpack(0xff00ffff);
     bgnclosedline();
-    vtx3(4, 4, 0);
-    vtx3(123, 4, 0);
-    vtx3(123, 123, 0);
-    vtx3(4, 123, 0);
+    fx_vtx3(4, 4, 0);
+    fx_vtx3(123, 4, 0);
+    fx_vtx3(123, 123, 0);
+    fx_vtx3(4, 123, 0);
     endclosedline();
     linewidth(3);
     cpack(0xffff00ff);
@@ -292,7 +286,7 @@ static void lines(void)
     cpack(0xff00ff00);
     bgnpoint();
     for (int k = 0; k < 20; k++)
-        vtx3(90 + k, 10 + k / 2.0, 0);
+        fx_vtx3(90 + k, 10 + k / 2.0, 0);
     endpoint();
     golden("lines", 2);
     winclose(gid);

@@ -48,7 +48,7 @@ static void current_normal(double nx, double ny, double nz)
 {
     lt_nrm(nx, ny, nz);
     bgnpoint();
-    lt_vtx(-3.9, -3.9, 0);
+    fx_vtx3(-3.9, -3.9, 0);
     endpoint();
 }
 
@@ -111,10 +111,10 @@ static void normals_by_inverse_transpose(void)
     rot(90, 'y');
     lt_nrm(-1, 0, 0);
     bgnpolygon();
-    lt_vtx(0, -2, 2);
-    lt_vtx(0, -2, -2);
-    lt_vtx(0, 2, -2);
-    lt_vtx(0, 2, 2);
+    fx_vtx3(0, -2, 2);
+    fx_vtx3(0, -2, -2);
+    fx_vtx3(0, 2, -2);
+    fx_vtx3(0, 2, 2);
     endpolygon();
     CHECK_RGB(lt_centre(), 1, 1, 1);
     winclose(gid);
@@ -323,10 +323,10 @@ static void clockwise_square(double nz)
 {
     lt_nrm(0, 0, nz);
     bgnpolygon();
-    lt_vtx(-2, 2, 0);
-    lt_vtx(2, 2, 0);
-    lt_vtx(2, -2, 0);
-    lt_vtx(-2, -2, 0);
+    fx_vtx3(-2, 2, 0);
+    fx_vtx3(2, 2, 0);
+    fx_vtx3(2, -2, 0);
+    fx_vtx3(-2, -2, 0);
     endpolygon();
 }
 
@@ -444,13 +444,13 @@ static void surface_normal_after_vertices_local_light(void)
     czclear(0xff000000UL, getgdesc(GD_ZMAX));
     bgnpolygon();
     lt_nrm(0, 0, 1);
-    lt_vtx(-2, -2, 0);
+    fx_vtx3(-2, -2, 0);
     lt_nrm(0, 0, 1);
-    lt_vtx(2, -2, 0);
+    fx_vtx3(2, -2, 0);
     lt_nrm(0, 0, 1);
-    lt_vtx(2, 2, 0);
+    fx_vtx3(2, 2, 0);
     lt_nrm(0, 0, 1);
-    lt_vtx(-2, 2, 0);
+    fx_vtx3(-2, 2, 0);
     endpolygon();
     for (int y = 0; y < 16; y++)
         for (int x = 0; x < 16; x++)

@@ -300,9 +300,9 @@ static void triangle_to(double x)
 {
     lt_nrm(0, 0, 1);
     bgnpolygon();
-    lt_vtx(x - 1, -1, -3);
-    lt_vtx(x + 0.5, -1, -3);
-    lt_vtx(x, 0, -3);
+    fx_vtx3(x - 1, -1, -3);
+    fx_vtx3(x + 0.5, -1, -3);
+    fx_vtx3(x, 0, -3);
     endpolygon();
 }
 

@@ -240,7 +240,7 @@ static void degenerate_polygons(void)
     bgnpolygon();
     endpolygon();
     bgnpolygon();
-    rt_vtx(5, 5);
+    fx_vtx2(5, 5);
     endpolygon();
     rt_polygon_user(two, 2);
     rt_polygon_user(line3, 3);

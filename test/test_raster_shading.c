@@ -21,10 +21,6 @@
 #include <string.h>
 #include "raster_help.h"
 
-static int chan(unsigned p, int k)
-{
-    return (int)((p >> (8 * k)) & 0xff);
-}
 
 /* ---- Gouraud -------------------------------------------------------------- */
 
@@ -84,7 +80,7 @@ static void draw_shaded(const double *xy, const double (*col)[3], int n)
     for (int i = 0; i < n; i++) {
         float c[3] = { (float)col[i][0], (float)col[i][1], (float)col[i][2] };
         c3f(c);
-        rt_vtx(xy[2 * i], xy[2 * i + 1]);
+        fx_vtx2(xy[2 * i], xy[2 * i + 1]);
     }
     endpolygon();
 }
@@ -116,14 +112,14 @@ static long compare_gouraud(const double *xy, const double (*col)[3], int n,
             checked++;
             for (int k = 0; k < 3; k++) {
                 int want = (int)floor(c[k] * 255 + 0.5);
-                int d = abs(chan(p, k) - want);
+                int d = abs(fx_chan(p, k) - want);
                 if (d > worst)
                     worst = d;
                 if (d > 1) {
                     if (bad < 4)
                         test_note("%s: pixel (%d,%d) channel %d = %d, "
                                   "thesis formula %d", what, x, y, k,
-                                  chan(p, k), want);
+                                  fx_chan(p, k), want);
                     bad++;
                 }
             }
@@ -160,8 +156,8 @@ static void gouraud_quad_bilinear(void)
     cpack(0);
     clear();
     draw_shaded(rectxy, one, 4);
-    CHECK(abs(chan(rt_pixel(32, 24), 0) - 64) <= 1,
-          "bilinear centre: red %d, want 255/4", chan(rt_pixel(32, 24), 0));
+    CHECK(abs(fx_chan(rt_pixel(32, 24), 0) - 64) <= 1,
+          "bilinear centre: red %d, want 255/4", fx_chan(rt_pixel(32, 24), 0));
     CHECK(compare_gouraud(rectxy, one, 4, "one corner", &worst) == 0,
           "one red corner: thesis formulas (worst %d)", worst);
     cpack(0);
@@ -199,10 +195,10 @@ static void gouraud_triangle_planar(void)
             for (int k = 0; k < 3; k++) {
                 double v = l0 * col[0][k] + l1 * col[1][k] + l2 * col[2][k];
                 int want = (int)floor(v * 255 + 0.5);
-                if (abs(chan(p, k) - want) > 1) {
+                if (abs(fx_chan(p, k) - want) > 1) {
                     if (bad < 4)
                         test_note("pixel (%d,%d) channel %d: %d, planar %d",
-                                  x, y, k, chan(p, k), want);
+                                  x, y, k, fx_chan(p, k), want);
                     bad++;
                 }
             }
@@ -234,13 +230,13 @@ static void flat_last_vertex(void)
     clear();
     bgnpolygon();
     cpack(c[0]);
-    rt_vtx(2, 2);
+    fx_vtx2(2, 2);
     cpack(c[1]);
-    rt_vtx(30, 3);
+    fx_vtx2(30, 3);
     cpack(c[2]);
-    rt_vtx(33, 30);
+    fx_vtx2(33, 30);
     cpack(c[3]);
-    rt_vtx(4, 28);
+    fx_vtx2(4, 28);
     endpolygon();
     CHECK(pixels_with(c[3]) > 600 && pixels_with(c[3]) + pixels_with(0) ==
               40 * 40, "flat polygon: every pixel has the last vertex's "
@@ -263,7 +259,7 @@ static void flat_last_vertex(void)
     bgntmesh();
     for (int i = 0; i < 6; i++) {
         cpack(c[i]);
-        rt_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
+        fx_vtx2(2 + (i / 2) * 15, i % 2 ? 30 : 2);
     }
     endtmesh();
     /* triangles: (v0,v1,v2) (v3,v2,v1) (v2,v3,v4) (v5,v4,v3) */
@@ -282,7 +278,7 @@ static void flat_last_vertex(void)
     bgnqstrip();
     for (int i = 0; i < 6; i++) {
         cpack(c[i]);
-        rt_vtx(2 + (i / 2) * 15, i % 2 ? 30 : 2);
+        fx_vtx2(2 + (i / 2) * 15, i % 2 ? 30 : 2);
     }
     endqstrip();
     CHECK(rt_pixel(8, 15) == c[3] && rt_pixel(24, 15) == c[5],
@@ -293,9 +289,9 @@ static void flat_last_vertex(void)
     clear();
     bgnline();
     cpack(c[0]);
-    rt_vtx(1, 35);
+    fx_vtx2(1, 35);
     cpack(c[1]);
-    rt_vtx(30, 35);
+    fx_vtx2(30, 35);
     endline();
     CHECK(rt_pixel(1, 35) == c[1] && rt_pixel(15, 35) == c[1] &&
               rt_pixel(30, 35) == c[1], "flat line: the second vertex's colour");
@@ -343,17 +339,17 @@ static void tmesh_triangles(void)
     fx_count_overlaps_begin();
     bgntmesh();
     for (int i = 0; i < 4; i++)
-        rt_vtx(v[i][0], v[i][1]);
+        fx_vtx2(v[i][0], v[i][1]);
     endtmesh();
     CHECK(window_vs_triangles(strip, 2, "tmesh") == 0,
           "tmesh: triangles (v0,v1,v2) and (v3,v2,v1)");
     fx_count_begin();
     bgntmesh();
-    rt_vtx(v[0][0], v[0][1]);
-    rt_vtx(v[1][0], v[1][1]);
+    fx_vtx2(v[0][0], v[0][1]);
+    fx_vtx2(v[1][0], v[1][1]);
     swaptmesh();
-    rt_vtx(v[2][0], v[2][1]);
-    rt_vtx(v[3][0], v[3][1]);
+    fx_vtx2(v[2][0], v[2][1]);
+    fx_vtx2(v[3][0], v[3][1]);
     endtmesh();
     CHECK(window_vs_triangles(fan, 2, "swaptmesh") == 0,
           "swaptmesh after v1: triangles (v0,v1,v2) and (v0,v2,v3)");
@@ -371,14 +367,14 @@ static void tmesh_triangles(void)
         fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
-            rt_vtx(ccw[i][0], ccw[i][1]);
+            fx_vtx2(ccw[i][0], ccw[i][1]);
         endtmesh();
         CHECK(window_vs_triangles(ztri, 2, "tmesh, backface") == 0,
               "a CCW zigzag tmesh survives backface(TRUE) whole");
         fx_count_begin();
         bgntmesh();
         for (int i = 0; i < 4; i++)
-            rt_vtx(cw[i][0], cw[i][1]);
+            fx_vtx2(cw[i][0], cw[i][1]);
         endtmesh();
         CHECK(fx_drawn() == 0, "the CW zigzag is removed whole (%ld)",
               fx_drawn());
@@ -397,7 +393,7 @@ static void qstrip_quads(void)
     fx_count_begin();
     bgnqstrip();
     for (int i = 0; i < 8; i++)
-        rt_vtx(x[i], y[i]);
+        fx_vtx2(x[i], y[i]);
     endqstrip();
     /* quads (v0,v1,v3,v2), (v2,v3,v5,v4), (v4,v5,v7,v6) tile the strip */
     {
@@ -460,10 +456,10 @@ static void lines_both_ends(void)
     blendfunction(BF_ONE, BF_ZERO);
     cpack(0x1);
     bgnclosedline();
-    rt_vtx(4, 4);
-    rt_vtx(14, 4);
-    rt_vtx(14, 14);
-    rt_vtx(4, 14);
+    fx_vtx2(4, 4);
+    fx_vtx2(14, 4);
+    fx_vtx2(14, 14);
+    fx_vtx2(4, 14);
     endclosedline();
     CHECK(fx_drawn() == 40, "closed 10x10 square outline: 40 pixels, "
           "got %ld", fx_drawn());
@@ -474,14 +470,14 @@ static void lines_both_ends(void)
     clear();
     bgnline();
     cpack(0xff0000ff);
-    rt_vtx(1, 25);
+    fx_vtx2(1, 25);
     cpack(0xffff0000);
-    rt_vtx(21, 25);
+    fx_vtx2(21, 25);
     endline();
     CHECK(rt_pixel(1, 25) == 0xff0000ff && rt_pixel(21, 25) == 0xffff0000,
           "Gouraud line ends: %08x %08x", rt_pixel(1, 25), rt_pixel(21, 25));
-    CHECK(abs(chan(rt_pixel(11, 25), 0) - 128) <= 1 &&
-              abs(chan(rt_pixel(11, 25), 2) - 128) <= 1,
+    CHECK(abs(fx_chan(rt_pixel(11, 25), 0) - 128) <= 1 &&
+              abs(fx_chan(rt_pixel(11, 25), 2) - 128) <= 1,
           "Gouraud line middle: %08x", rt_pixel(11, 25));
     fx_count_end();
     winclose(gid);
@@ -495,10 +491,10 @@ static void points(void)
     CHECK(rt_only_rect(5, 5, 6, 6, "pnt2i") == 0, "pnt2i(5,6): pixel (5,6)");
     fx_count_begin();
     bgnpoint();
-    rt_vtx(1, 1);
-    rt_vtx(fx_grid(3.4), fx_grid(7.45));
-    rt_vtx(15, 15);
-    rt_vtx(16, 3);         /* outside: nothing */
+    fx_vtx2(1, 1);
+    fx_vtx2(fx_grid(3.4), fx_grid(7.45));
+    fx_vtx2(15, 15);
+    fx_vtx2(16, 3);         /* outside: nothing */
     endpoint();
     CHECK(fx_drawn() == 3 && fx_red(1, 1) == 1 && fx_red(3, 7) == 1 &&
               fx_red(15, 15) == 1, "bgnpoint: three pixels (%ld)",

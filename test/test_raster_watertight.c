@@ -82,7 +82,7 @@ static void grid_free(struct grid *g)
 static void gv(const struct grid *g, int i, int j)
 {
     int k = j * (g->nx + 1) + i;
-    rt_vtx(g->x[k], g->y[k]);
+    fx_vtx2(g->x[k], g->y[k]);
 }
 
 static void tri3(const struct grid *g, int ia, int ja, int ib, int jb,
@@ -152,7 +152,7 @@ static void grid_draw_mixed(const struct grid *g, fx_rng *r, int allow_fan)
                 int cj[5] = { j, j, j + 1, j + 1, j };
                 for (int e = 0; e < 4; e++) {
                     bgnpolygon();
-                    rt_vtx(cx, cy);
+                    fx_vtx2(cx, cy);
                     gv(g, ci[e], cj[e]);
                     gv(g, ci[e + 1], cj[e + 1]);
                     endpolygon();
@@ -284,11 +284,11 @@ static void watertight_fan(void)
     }
     fx_count_begin();
     bgntmesh();
-    rt_vtx(fx_grid(57.3), fx_grid(71.9));
-    rt_vtx(px[0], py[0]);
+    fx_vtx2(fx_grid(57.3), fx_grid(71.9));
+    fx_vtx2(px[0], py[0]);
     for (int k = 1; k <= n; k++) {
         swaptmesh();
-        rt_vtx(px[k % n], py[k % n]);
+        fx_vtx2(px[k % n], py[k % n]);
     }
     endtmesh();
     CHECK(count_not(1, "fan") == 0, "a %d-triangle fan must cover the "
@@ -320,9 +320,9 @@ static void watertight_many_vertex_bands(void)
     for (int k = 0; k < K; k++) {
         bgnpolygon();
         for (int m = 0; m < M; m++)
-            rt_vtx(lx[k][m], ly[k][m]);
+            fx_vtx2(lx[k][m], ly[k][m]);
         for (int m = M - 1; m >= 0; m--)
-            rt_vtx(lx[k + 1][m], ly[k + 1][m]);
+            fx_vtx2(lx[k + 1][m], ly[k + 1][m]);
         endpolygon();
     }
     CHECK(count_not(1, "bands") == 0,

@@ -32,21 +32,15 @@
 
 static const double PI = 3.14159265358979323846;
 
-static void vtx2(double x, double y)
-{
-    float v[2] = { (float)x, (float)y };
-    v2f(v);
-}
-
 /* ---- extreme coordinates --------------------------------------------------------- */
 
 static void tri(double ax, double ay, double bx, double by, double cx,
                 double cy)
 {
     bgnpolygon();
-    vtx2(ax, ay);
-    vtx2(bx, by);
-    vtx2(cx, cy);
+    fx_vtx2(ax, ay);
+    fx_vtx2(bx, by);
+    fx_vtx2(cx, cy);
     endpolygon();
 }
 
@@ -65,12 +59,12 @@ static void nan_inf_huge_vertices(void)
                   "dropped (%ld pixels)", bad[b], pos, fx_drawn());
             rb_blank();
             bgnline();
-            vtx2(c[0], c[1]);
-            vtx2(c[2], c[3]);
-            vtx2(c[4], c[5]);
+            fx_vtx2(c[0], c[1]);
+            fx_vtx2(c[2], c[3]);
+            fx_vtx2(c[4], c[5]);
             endline();
             bgnpoint();
-            vtx2(c[pos & ~1], c[pos | 1]);
+            fx_vtx2(c[pos & ~1], c[pos | 1]);
             endpoint();
             pnt2(c[pos & ~1], c[pos | 1]);
             CHECK(fx_drawn() <= 64, "lines/points with %g: only the finite "
@@ -79,14 +73,14 @@ static void nan_inf_huge_vertices(void)
     /* w = NaN, w = inf */
     rb_blank();
     bgnpolygon();
-    rb_vtx4(10, 10, 0, 1);
-    rb_vtx4(50, 10, 0, NAN);
-    rb_vtx4(30, 40, 0, 1);
+    fx_vtx4(10, 10, 0, 1);
+    fx_vtx4(50, 10, 0, NAN);
+    fx_vtx4(30, 40, 0, 1);
     endpolygon();
     bgnpolygon();
-    rb_vtx4(10, 10, 0, INFINITY);
-    rb_vtx4(50, 10, 0, 1);
-    rb_vtx4(30, 40, 0, 1);
+    fx_vtx4(10, 10, 0, INFINITY);
+    fx_vtx4(50, 10, 0, 1);
+    fx_vtx4(30, 40, 0, 1);
     endpolygon();
     CHECK(fx_drawn() == 0, "w = NaN or inf: dropped (%ld)", fx_drawn());
     /* (0,0) (1e30,0) (0,1e30): everything from the centre of pixel
@@ -159,22 +153,22 @@ static void w_zero_and_negative(void)
         bgnpolygon();
         for (int i = 0; i < n; i++) {
             double w = fx_below(&r, 3) == 0 ? 0 : fx_uniform(&r, -2, 2);
-            rb_vtx4(fx_uniform(&r, -100, 200) * w, fx_uniform(&r, -100, 200) * w,
+            fx_vtx4(fx_uniform(&r, -100, 200) * w, fx_uniform(&r, -100, 200) * w,
                     fx_uniform(&r, -2, 2), w);
         }
         endpolygon();
         bgnline();
-        rb_vtx4(fx_uniform(&r, -100, 200), 3, 0, fx_uniform(&r, -1, 1));
-        rb_vtx4(fx_uniform(&r, -100, 200), 9, 0, fx_uniform(&r, -1, 1));
+        fx_vtx4(fx_uniform(&r, -100, 200), 3, 0, fx_uniform(&r, -1, 1));
+        fx_vtx4(fx_uniform(&r, -100, 200), 9, 0, fx_uniform(&r, -1, 1));
         endline();
     }
     /* a triangle with one vertex at w = 0 under perspective */
     perspective(600, 64.0f / 48, 0.1f, 100);
     rb_blank();
     bgnpolygon();
-    rb_vtx4(-1, -1, -5, 1);
-    rb_vtx4(1, -1, -5, 1);
-    rb_vtx4(0, 1, -1, 0);
+    fx_vtx4(-1, -1, -5, 1);
+    fx_vtx4(1, -1, -5, 1);
+    fx_vtx4(0, 1, -1, 0);
     endpolygon();
     CHECK(fx_drawn() > 0 && fx_drawn() <= 64 * 48, "w = 0 vertex under "
           "perspective: %ld pixels", fx_drawn());
@@ -265,7 +259,7 @@ static void huge_and_degenerate_polygons(void)
         bgnpolygon();
         for (int i = 0; i < n; i++) {
             double t = fx_below(&r, 5) / 4.0;
-            vtx2(k & 1 ? x : x + t * dx, k & 1 ? y : y + t * dy);
+            fx_vtx2(k & 1 ? x : x + t * dx, k & 1 ? y : y + t * dy);
         }
         endpolygon();
     }
@@ -275,7 +269,7 @@ static void huge_and_degenerate_polygons(void)
     rb_blank();
     bgnpolygon();
     for (int i = 0; i < 10000; i++)
-        vtx2(fx_uniform(&r, -20, 84), fx_uniform(&r, -20, 68));
+        fx_vtx2(fx_uniform(&r, -20, 84), fx_uniform(&r, -20, 68));
     endpolygon();
     CHECK(fx_drawn() > 0, "10,000 random vertices draw something");
     /* A circle traced once, then 5 times over the same 20,000 vertices
@@ -325,7 +319,7 @@ static void huge_and_degenerate_polygons(void)
             y += fx_uniform(&r, -3, 3);
             x = x < -10 ? -10 : x > 74 ? 74 : x;
             y = y < -10 ? -10 : y > 58 ? 58 : y;
-            vtx2(x, y);
+            fx_vtx2(x, y);
         }
         endpolygon();
         CHECK(fx_drawn() > 0 && fx_drawn() <= 64 * 48, "100,000-vertex random "

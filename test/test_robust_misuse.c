@@ -181,7 +181,7 @@ static struct misuse_result thrice(void (*f)(void))
               "(%ld)", #fn, r_.counted);                                    \
     } while (0)
 
-static void m_vertex_outside(void) { rb_vtx4(5, 5, 0, 1); }
+static void m_vertex_outside(void) { fx_vtx4(5, 5, 0, 1); }
 static void m_pdr_no_pmv(void) { pdr(10, 10, 0); }
 static void m_pclos_no_pmv(void) { pclos(); }
 static void m_endpolygon_alone(void) { endpolygon(); }

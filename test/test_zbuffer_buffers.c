@@ -29,9 +29,9 @@ static void tri2(double ax, double ay, double bx, double by, double cx,
                  double cy)
 {
     bgnpolygon();
-    zb_vtx3(ax, ay, 0);
-    zb_vtx3(bx, by, 0);
-    zb_vtx3(cx, cy, 0);
+    fx_vtx3(ax, ay, 0);
+    fx_vtx3(bx, by, 0);
+    fx_vtx3(cx, cy, 0);
     endpolygon();
 }
 
@@ -40,10 +40,10 @@ static void ccw(void) { tri2(10, 10, 50, 10, 30, 50); }
 static void bow_tie(void)
 {
     bgnpolygon();
-    zb_vtx3(10, 10, 0);
-    zb_vtx3(30, 30, 0);
-    zb_vtx3(30, 10, 0);
-    zb_vtx3(10, 30, 0);
+    fx_vtx3(10, 10, 0);
+    fx_vtx3(30, 30, 0);
+    fx_vtx3(30, 10, 0);
+    fx_vtx3(10, 30, 0);
     endpolygon();
 }
 static void cw(void) { tri2(10, 10, 30, 50, 50, 10); }
@@ -145,7 +145,7 @@ static void face(const double v[4][3], unsigned color)
     cpack(color);
     bgnpolygon();
     for (int i = 0; i < 4; i++)
-        zb_vtx3(v[i][0], v[i][1], v[i][2]);
+        fx_vtx3(v[i][0], v[i][1], v[i][2]);
     endpolygon();
 }
 

@@ -26,10 +26,10 @@
 static void quad_z(double x0, double y0, double x1, double y1, double z)
 {
     bgnpolygon();
-    zb_vtx3(x0, y0, z);
-    zb_vtx3(x1, y0, z);
-    zb_vtx3(x1, y1, z);
-    zb_vtx3(x0, y1, z);
+    fx_vtx3(x0, y0, z);
+    fx_vtx3(x1, y0, z);
+    fx_vtx3(x1, y1, z);
+    fx_vtx3(x0, y1, z);
     endpolygon();
 }
 
@@ -47,7 +47,7 @@ static void draw_tri(const struct tri *t)
     cpack(t->color);
     bgnpolygon();
     for (int v = 0; v < 3; v++)
-        zb_vtx3(t->x[v], t->y[v], t->z[v]);
+        fx_vtx3(t->x[v], t->y[v], t->z[v]);
     endpolygon();
 }
 

@@ -13,12 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void zb_vtx3(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
-
 long zb_read_z(int x, int y)
 {
     unsigned long v = 0;

@@ -7,8 +7,6 @@
 
 #include "glfix.h"
 
-void zb_vtx3(double x, double y, double z);
-
 long zb_read_z(int x, int y);
 
 unsigned zb_read_rgba(int x, int y);
