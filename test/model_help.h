@@ -8,7 +8,6 @@
 #include <stddef.h>
 
 #include "irisgl.h"
-#include "model.h"
 
 /* --- helpers ------------------------------------------------------------ */
 
