@@ -10,7 +10,7 @@
  */
 #include "harness.h"
 #include "irisgl.h"
-#include "pixtest.h"
+#include "glfix.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -18,12 +18,6 @@
 #include <string.h>
 
 static const double PI = 3.14159265358979323846;
-
-static void vtx3(double x, double y, double z)
-{
-    float v[3] = { (float)x, (float)y, (float)z };
-    v3f(v);
-}
 
 static void nrm3(double x, double y, double z)
 {
@@ -50,14 +44,14 @@ static void same_at_every_thread_count(const char *name, int w, int h)
         return;
     if (!firsts[i].name) {
         firsts[i].name = name;
-        firsts[i].px = pt_copy_pixels();
-        firsts[i].z = pt_copy_z();
+        firsts[i].px = fx_copy_pixels();
+        firsts[i].z = fx_copy_z();
         return;
     }
-    CHECK(firsts[i].px && memcmp(firsts[i].px, pt_pixels(),
+    CHECK(firsts[i].px && memcmp(firsts[i].px, fx_draw_pixels(),
                                  n * sizeof *firsts[i].px) == 0,
           "%s: colour at %d threads differs from 1 thread", name, threads_now);
-    CHECK(firsts[i].z && memcmp(firsts[i].z, pt_zbuf(),
+    CHECK(firsts[i].z && memcmp(firsts[i].z, fx_zbuf(),
                                 n * sizeof *firsts[i].z) == 0,
           "%s: z at %d threads differs from 1 thread", name, threads_now);
 }
@@ -67,14 +61,14 @@ static void golden(const char *name, int tol)
     int w, h;
     char path[256];
     long drawn = 0;
-    pt_size(&w, &h);
+    fx_size(&w, &h);
     same_at_every_thread_count(name, w, h);
     for (long i = 0; i < (long)w * h; i++)
-        drawn += (pt_pixels()[i] & 0xffffff) != 0;
+        drawn += (fx_draw_pixels()[i] & 0xffffff) != 0;
     CHECK(drawn > (long)w * h / 20, "%s: the picture is nearly empty (%ld)",
           name, drawn);
     snprintf(path, sizeof path, "test/golden/%s.png", name);
-    CHECK(test_compare_golden(path, pt_pixels(), w, h, tol),
+    CHECK(test_compare_golden(path, fx_draw_pixels(), w, h, tol),
           "%s differs from its golden image", name);
 }
 
@@ -110,7 +104,7 @@ static void sphere(double cx, double cy, double cz, double r, int nlat,
                 double nx = cos(t[k]) * cos(p[k]), ny = sin(t[k]);
                 double nz = -cos(t[k]) * sin(p[k]);
                 nrm3(nx, ny, nz);
-                vtx3(cx + r * nx, cy + r * ny, cz + r * nz);
+                fx_vtx3(cx + r * nx, cy + r * ny, cz + r * nz);
             }
             endpolygon();
         }
@@ -129,7 +123,7 @@ static void view(int w, int h)
  * viewed by view(). */
 static long lit_scene(int w, int h, unsigned long background)
 {
-    long gid = pt_window(w, h, 0);
+    long gid = fx_window(w, h, 0);
     cpack(background);
     clear();
     zbuffer(TRUE);
@@ -163,7 +157,7 @@ static void flat_vs_gouraud(void)
 
 static void intersecting_pair(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     cpack(0xff302020);
     clear();
     zbuffer(TRUE);
@@ -177,31 +171,31 @@ static void intersecting_pair(void)
      * cutting both */
     bgnpolygon();
     cpack(0xff2020e0);
-    vtx3(-3, -2, 0);
+    fx_vtx3(-3, -2, 0);
     cpack(0xff20e0e0);
-    vtx3(3, -2, 0);
+    fx_vtx3(3, -2, 0);
     cpack(0xff2080e0);
-    vtx3(3, 2, 0);
+    fx_vtx3(3, 2, 0);
     cpack(0xff2020a0);
-    vtx3(-3, 2, 0);
+    fx_vtx3(-3, 2, 0);
     endpolygon();
     bgnpolygon();
     cpack(0xffe02020);
-    vtx3(0, -2.5, -3);
+    fx_vtx3(0, -2.5, -3);
     cpack(0xffe0e020);
-    vtx3(0, -2.5, 3);
+    fx_vtx3(0, -2.5, 3);
     cpack(0xffe08020);
-    vtx3(0, 2.5, 3);
+    fx_vtx3(0, 2.5, 3);
     cpack(0xffa02020);
-    vtx3(0, 2.5, -3);
+    fx_vtx3(0, 2.5, -3);
     endpolygon();
     bgnpolygon();
     cpack(0xff20e020);
-    vtx3(-3, 0.5, -2);
+    fx_vtx3(-3, 0.5, -2);
     cpack(0xff80ff80);
-    vtx3(3, -1.5, 1.5);
+    fx_vtx3(3, -1.5, 1.5);
     cpack(0xff108010);
-    vtx3(-1, 1.5, 3);
+    fx_vtx3(-1, 1.5, 3);
     endpolygon();
     golden("zbuffer_pair", 2);
     winclose(gid);
@@ -209,7 +203,7 @@ static void intersecting_pair(void)
 
 static void concave_polygons(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     const double L[6][2] = { { 8, 8 }, { 56, 8 }, { 56, 22 }, { 22, 22 },
                              { 22, 56 }, { 8, 56 } };
     cpack(0xff000000);
@@ -220,7 +214,7 @@ static void concave_polygons(void)
     for (int i = 0; i < 6; i++) {
         cpack(0xff000000u | (i & 1 ? 0xff : 0x30) | (i & 2 ? 0xff00 : 0x3000) |
               (i & 4 ? 0xff0000 : 0x300000));
-        vtx3(L[i][0], L[i][1], 0);
+        fx_vtx3(L[i][0], L[i][1], 0);
     }
     endpolygon();
     /* a seven-pointed star {7/3}: even-odd leaves holes */
@@ -228,7 +222,7 @@ static void concave_polygons(void)
     for (int i = 0; i < 7; i++) {
         double a = PI / 2 + 2 * PI * 3 * i / 7;
         cpack(i & 1 ? 0xff40c0ff : 0xff2040ff);
-        vtx3(92 + 30 * cos(a), 92 + 30 * sin(a), 0);
+        fx_vtx3(92 + 30 * cos(a), 92 + 30 * sin(a), 0);
     }
     endpolygon();
     /* a U, old style, flat */
@@ -246,13 +240,13 @@ static void concave_polygons(void)
     /* a comb with many teeth */
     cpack(0xff8080ff);
     bgnpolygon();
-    vtx3(8, 70, 0);
-    vtx3(56, 70, 0);
+    fx_vtx3(8, 70, 0);
+    fx_vtx3(56, 70, 0);
     for (int t = 0; t < 6; t++) {
-        vtx3(56 - t * 8, 120, 0);
-        vtx3(52 - t * 8, 80, 0);
+        fx_vtx3(56 - t * 8, 120, 0);
+        fx_vtx3(52 - t * 8, 80, 0);
     }
-    vtx3(8, 120, 0);
+    fx_vtx3(8, 120, 0);
     endpolygon();
     golden("concave", 2);
     winclose(gid);
@@ -260,7 +254,7 @@ static void concave_polygons(void)
 
 static void lines(void)
 {
-    long gid = pt_window(128, 128, 0);
+    long gid = fx_window(128, 128, 0);
     cpack(0xff101010);
     clear();
     shademodel(GOURAUD);
@@ -269,18 +263,18 @@ static void lines(void)
         double a = 2 * PI * i / 24;
         bgnline();
         cpack(0xffffffff);
-        vtx3(64, 64, 0);
+        fx_vtx3(64, 64, 0);
         cpack(0xff000000u | (unsigned)(i * 10) | (255u - i * 10) << 16 | 0x8000);
-        vtx3(64 + 58 * cos(a), 64 + 58 * sin(a), 0);
+        fx_vtx3(64 + 58 * cos(a), 64 + 58 * sin(a), 0);
         endline();
     }
     /* a closed square and wide lines */
     cpack(0xff00ffff);
     bgnclosedline();
-    vtx3(4, 4, 0);
-    vtx3(123, 4, 0);
-    vtx3(123, 123, 0);
-    vtx3(4, 123, 0);
+    fx_vtx3(4, 4, 0);
+    fx_vtx3(123, 4, 0);
+    fx_vtx3(123, 123, 0);
+    fx_vtx3(4, 123, 0);
     endclosedline();
     linewidth(3);
     cpack(0xffff00ff);
@@ -292,11 +286,22 @@ static void lines(void)
     cpack(0xff00ff00);
     bgnpoint();
     for (int k = 0; k < 20; k++)
-        vtx3(90 + k, 10 + k / 2.0, 0);
+        fx_vtx3(90 + k, 10 + k / 2.0, 0);
     endpoint();
     golden("lines", 2);
     winclose(gid);
 }
+
+/* Each case once per thread count, named with it, so that every case
+ * name of the suite is unique. */
+static void run_at_threads(const char *name, test_fn fn)
+{
+    char full[128];
+    snprintf(full, sizeof full, "%s at %d thread%s", name, threads_now,
+             threads_now > 1 ? "s" : "");
+    test_run(full, fn);
+}
+#define GOLDEN_RUN(fn) run_at_threads(#fn, fn)
 
 /* Every picture at 1, 2 and 3 drawing threads: each matches its golden
  * image, and 2 and 3 threads match 1 bit for bit. */
@@ -306,11 +311,11 @@ int main(void)
         irisgl_set_threads(threads_now);
         test_note("%d drawing thread%s", threads_now,
                   threads_now > 1 ? "s" : "");
-        TEST_RUN(lit_sphere);
-        TEST_RUN(flat_vs_gouraud);
-        TEST_RUN(intersecting_pair);
-        TEST_RUN(concave_polygons);
-        TEST_RUN(lines);
+        GOLDEN_RUN(lit_sphere);
+        GOLDEN_RUN(flat_vs_gouraud);
+        GOLDEN_RUN(intersecting_pair);
+        GOLDEN_RUN(concave_polygons);
+        GOLDEN_RUN(lines);
     }
     return test_finish();
 }
