@@ -246,7 +246,7 @@ static void rgb_cursor_colour(void)
     short index = -1, r = -1, g = -1, b = -1, rm = -1, gm = -1, bm = -1;
     Boolean on = 0;
     uint32_t *px = canvas(16, 16, 0);
-    long lit = 0, warnings = c->warning_count;
+    long lit = 0, warnings = irisgl_warning_count();
     curstype(CCROSS);
     defcursor(3, NULL);
     RGBcursor(3, 300, -5, 40, 0x1ff, 0x0f, 0xf0);
@@ -266,7 +266,7 @@ static void rgb_cursor_colour(void)
         }
     CHECK(lit == 0, "%ld cross-hair pixels wrong", lit);
     RGBcursor(99, 1, 2, 3, 0, 0, 0);
-    CHECK(c->warning_count == warnings + 1, "undefined glyph: no warning");
+    CHECK(irisgl_warning_count() == warnings + 1, "undefined glyph: no warning");
     setcursor(3, 0, 0);
     px[9 * 16 + 0] = 0;
     igl_cursor_draw(c, px, 16, 16, 4, 9);

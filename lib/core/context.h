@@ -20,6 +20,7 @@
 #include "irisgl.h"
 #include "menu.h"
 #include "raster.h"
+#include "warn.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
 #define IGL_SCREEN_WIDTH 1280
@@ -400,12 +401,6 @@ struct igl_nurbs;
 
 /* ---- the context --------------------------------------------------- */
 
-struct igl_warning_seen {
-    const char *call;
-    const char *what;
-    char *text;                 /* igl_warn_text: the message itself */
-};
-
 struct igl_event {
     Device dev;
     short val;
@@ -483,13 +478,7 @@ struct igl_context {
     const char *closing_by;             /* gexit while it closes windows */
     long frames_ok, frames_failed;      /* headless frame writes */
 
-    struct igl_warning_seen *warnings_seen;
-    long nwarnings_seen;
-    size_t warnings_cap;
-    long warning_count;
-    irisgl_warning_fn warning_fn;
-    void *warning_user;
-    int warning_depth;          /* warning handlers running now (emit) */
+    struct igl_warnings warn;           /* warn.h */
 
     /* picking, selection and feedback (select.c); NULL when rendering */
     struct igl_select *select;
@@ -532,34 +521,16 @@ struct igl_context {
 struct igl_context *igl_context(void);
 
 /* The current window, or NULL after one warning naming call. */
-struct igl_window *igl_window_for(struct igl_context *c, const char *call);
+static inline struct igl_window *igl_window_for(struct igl_context *c,
+                                                const char *call)
+{
+    if (!c->cur)
+        igl_warn(c, call, "no window is open (call winopen first); ignored");
+    return c->cur;
+}
+
 /* The window on top at screen point (x, y), or NULL (window.c). */
 struct igl_window *igl_window_at(struct igl_context *c, long x, long y);
-
-/* Prints "irisgl: call: message" once per (call, fmt) pair. */
-void igl_warn(struct igl_context *c, const char *call, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-/* The re-entry rule (docs/design.md, "Re-entry"): whether a warning
- * handler is running, in which case call, which frees or reallocates a
- * window's memory that the call that warned may still be using, is
- * refused with one warning saying so (returns 1). */
-int igl_refused_in_handler(struct igl_context *c, const char *call);
-
-/* The same, once per distinct message text: for failures whose details
- * (a path, a reason) make them different problems. */
-void igl_warn_text(struct igl_context *c, const char *call, const char *msg);
-
-/* The environment variable name as a whole number in min..max: 1 with
- * *out set; 0 when unset or empty; -1 when malformed, after one warning
- * naming the variable and saying what it must be (never silently). */
-int igl_env_long(struct igl_context *c, const char *name, long min, long max,
-                 long *out);
-
-/* Forgets which warnings were printed, so each prints once more (the
- * tests call it before every case, so no case depends on another). */
-void igl_warnings_forget(struct igl_context *c);
-
 
 /* Scratch buffer slot i of at least size bytes, kept between calls;
  * NULL when memory runs out (the slot keeps its old buffer).  Inline, so
