@@ -82,9 +82,13 @@ static int child_draw_and_sleep(void)
 static int child_no_boundary(void)
 {
     open_small();
+    /* No clear, no flush, no swap: only the look at the queue that a
+     * period program's loop makes (qtest), where IRISGL_SECONDS is
+     * checked for a program without frames (docs/design.md). */
     for (long i = 0;; i++) {
         cpack(frame_colour(i % 5));
-        rectfi(0, 0, 7, 5);             /* no clear, no flush, no swap */
+        rectfi(0, 0, 7, 5);
+        qtest();
     }
     return 0;
 }

@@ -15,6 +15,34 @@
 
 static struct igl_context *the_context;
 
+/* At exit, once: what the stages do when the program ends (the last
+ * frames, the exit-time notices and status).  Registered by start_up,
+ * so it runs only for a process that made a context. */
+static void shut_down(void)
+{
+    igl_output_at_exit(the_context);
+}
+
+/* Every stage's start-up, in the order they depend on each other: the
+ * window manager and colour map first (nothing warns yet), then the
+ * cursors, the pacing clock (IRISGL_SECONDS), the output
+ * (IRISGL_OUTPUT, IRISGL_FRAMES) and last the event script, whose
+ * frame numbers count from the pacing clock's start. */
+static void start_up(struct igl_context *c)
+{
+    c->next_gid = 1;
+    c->monitor = HZ60;
+    igl_color_map_init(c);
+    igl_cursor_init(&c->cursors);
+    igl_pace_init(c);
+    igl_output_init(c);
+    igl_events_init(c);
+    atexit(shut_down);
+}
+
+/* A getter and nothing more: it polls nothing, so the pacing limits are
+ * checked only where pace.h says (frame ends, gflush/finish, queue
+ * reads), never in the middle of a call. */
 struct igl_context *igl_context(void)
 {
     if (!the_context) {
@@ -23,16 +51,7 @@ struct igl_context *igl_context(void)
             fputs("irisgl: out of memory creating the context\n", stderr);
             abort();
         }
-        the_context->next_gid = 1;
-        the_context->monitor = HZ60;
-        igl_color_map_init(the_context);
-        igl_cursor_init(&the_context->cursors);
-        igl_pace_init(the_context);
-        igl_output_init(the_context);
-        igl_events_init(the_context);
-    } else if (!(++the_context->pace.calls & 0xfff)) {
-        /* Now and then: IRISGL_SECONDS for a program that has no frames. */
-        igl_pace_poll(the_context);
+        start_up(the_context);
     }
     return the_context;
 }

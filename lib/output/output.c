@@ -43,9 +43,8 @@ static void notice_unwritten(struct igl_context *c)
  * not one frame could be written, a summary and exit status 1, so that a
  * script sees the failure (each failure was reported as it happened).
  * _exit after flushing stdio: exit() must not be called again here. */
-static void flush_all_at_exit(void)
+void igl_output_at_exit(struct igl_context *c)
 {
-    struct igl_context *c = igl_context();
     int owns_a_window = 0;
     for (long i = 0; i < c->nwindows; i++) {
         igl_output_flush(c, c->windows[i], "exit");
@@ -99,7 +98,6 @@ void igl_output_init(struct igl_context *c)
         c->frame_limit = n;
     if (igl_env_long(c, "IRISGL_QUIET", 0, 1, &n) > 0 && n)
         c->output_notice_off = 1;
-    atexit(flush_all_at_exit);
 }
 
 int igl_output_path(char *out, size_t size, const char *pattern, long frame,

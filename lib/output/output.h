@@ -9,8 +9,13 @@
 
 #include "context.h"
 
-/* Reads IRISGL_OUTPUT and IRISGL_FRAMES; registers the exit flush. */
+/* Reads IRISGL_OUTPUT, IRISGL_FRAMES and IRISGL_QUIET. */
 void igl_output_init(struct igl_context *c);
+
+/* The program is ending (context.c's exit handler): every window's last
+ * frame, the notice about frames with nowhere to go, and exit status 1
+ * when output was asked for and not one frame could be written. */
+void igl_output_at_exit(struct igl_context *c);
 
 /* A double-buffered window just swapped: write its new visible frame. */
 void igl_output_swapped(struct igl_context *c, struct igl_window *w);

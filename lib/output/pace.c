@@ -12,7 +12,8 @@
  * drawn into since their last frame are written, and together count as
  * one frame.  IRISGL_FRAMES=N ends the program after N frames of either
  * kind; IRISGL_SECONDS=S after S seconds of wall-clock time, at the next
- * frame boundary (or, for a program that reaches none, at the next call).
+ * frame boundary (or, for a program that reaches none, at the next
+ * gflush, finish or look at the queue: igl_pace_poll).
  * On SIGINT and SIGTERM the last complete frames are what is left on disk
  * (igl_pace_signal_frame, run by the temporary-file registry's handler).
  */

@@ -233,6 +233,7 @@ static void wait_for_event(struct igl_context *c, const char *call)
     igl_display_poll(c, 0);
     igl_input_clock(c);
     igl_events_pump(c, 0);
+    igl_pace_poll(c);
     if (c->nevents > 0)
         return;
     /* The program now waits with its picture on the screen: a frame. */

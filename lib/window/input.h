@@ -177,7 +177,6 @@ struct igl_pace {
     long limit;                 /* IRISGL_FRAMES, 0 = none */
     double seconds;             /* IRISGL_SECONDS, 0 = none */
     double start;               /* monotonic clock at start-up */
-    unsigned long calls;        /* entry points since the last clock check */
     volatile int writing;       /* a frame is being written */
     int dirty_before_clear;
 };
@@ -203,8 +202,10 @@ void igl_pace_boundary(struct igl_context *c, struct igl_window *w,
 void igl_pace_before_clear(struct igl_context *c);
 void igl_pace_after_clear(struct igl_context *c);
 
-/* Called by the entry points now and then: IRISGL_SECONDS for programs
- * that reach no frame boundary. */
+/* IRISGL_SECONDS for a program that has reached no frame boundary yet,
+ * checked at the explicit points such a program does reach: gflush,
+ * finish and every look at the queue or the devices (qtest, qread,
+ * blkqread, getvaluator, getbutton).  The context getter polls nothing. */
 void igl_pace_poll(struct igl_context *c);
 
 #endif

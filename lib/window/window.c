@@ -776,14 +776,18 @@ long gversion(char v[12])
 /* A program that never swaps shows its frame when it flushes. */
 void gflush(void)
 {
-    igl_bands_sync(igl_context());
-    igl_pace_boundary(igl_context(), NULL, "gflush");
+    struct igl_context *c = igl_context();
+    igl_bands_sync(c);
+    igl_pace_boundary(c, NULL, "gflush");
+    igl_pace_poll(c);           /* IRISGL_SECONDS, when no frame ended */
 }
 
 void finish(void)
 {
-    igl_bands_sync(igl_context());
-    igl_pace_boundary(igl_context(), NULL, "finish");
+    struct igl_context *c = igl_context();
+    igl_bands_sync(c);
+    igl_pace_boundary(c, NULL, "finish");
+    igl_pace_poll(c);
 }
 
 void gexit(void)
