@@ -21,6 +21,7 @@
 #include "menu.h"
 #include "raster.h"
 #include "warn.h"
+#include "window.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
 #define IGL_SCREEN_WIDTH 1280
@@ -528,9 +529,6 @@ static inline struct igl_window *igl_window_for(struct igl_context *c,
         igl_warn(c, call, "no window is open (call winopen first); ignored");
     return c->cur;
 }
-
-/* The window on top at screen point (x, y), or NULL (window.c). */
-struct igl_window *igl_window_at(struct igl_context *c, long x, long y);
 
 /* Scratch buffer slot i of at least size bytes, kept between calls;
  * NULL when memory runs out (the slot keeps its old buffer).  Inline, so

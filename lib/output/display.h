@@ -13,8 +13,7 @@
 #ifndef IGL_DISPLAY_H
 #define IGL_DISPLAY_H
 
-struct igl_context;
-struct igl_window;
+#include "context.h"
 
 /* Per-window state of the display (opaque). */
 struct igl_shown;
@@ -40,8 +39,18 @@ int igl_display_poll(struct igl_context *c, int wait_ms);
  * caller then returns no selection). */
 long igl_display_menu(struct igl_context *c, long pup, long **path);
 
+/* Whether the desktop was looked for (unknown until the first window
+ * opens), and found: the context's display state. */
+enum igl_display_state { IGL_DISPLAY_UNKNOWN, IGL_DISPLAY_ON,
+                         IGL_DISPLAY_OFF };
+
 /* Whether windows are being shown (a program waiting for input then
- * waits for the user instead of ending). */
-int igl_display_active(struct igl_context *c);
+ * waits for the user instead of ending).  Inline: the input stage asks
+ * it at every tick and must not call back into the display, which
+ * feeds the input stage. */
+static inline int igl_display_active(const struct igl_context *c)
+{
+    return c->display_state == IGL_DISPLAY_ON;
+}
 
 #endif

@@ -86,23 +86,12 @@ int igl_display_poll(struct igl_context *c, int wait_ms)
     return 0;
 }
 
-int igl_display_active(struct igl_context *c)
-{
-    (void)c;
-    return 0;
-}
-
 long igl_display_menu(struct igl_context *c, long pup, long **path)
 {
     (void)c;
     (void)pup;
     *path = NULL;
     return -1;
-}
-
-int irisgl_window_shown(void)
-{
-    return 0;
 }
 
 #else
@@ -127,7 +116,6 @@ struct igl_shown {
     struct igl_popup *popup;    /* the menu dopup shows, or NULL */
 };
 
-enum { DISPLAY_UNKNOWN, DISPLAY_ON, DISPLAY_OFF };
 
 /* Stops showing anything after one warning naming what failed; the
  * program goes on headless, its frames still written. */
@@ -146,7 +134,7 @@ static void lose_display(struct igl_context *c, const char *what)
             w->shown = NULL;
         }
     }
-    c->display_state = DISPLAY_OFF;
+    c->display_state = IGL_DISPLAY_OFF;
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
 }
 
@@ -165,7 +153,7 @@ static void desktop_gone(struct igl_context *c)
             w->shown = NULL;
         }
     }
-    c->display_state = DISPLAY_OFF;
+    c->display_state = IGL_DISPLAY_OFF;
 }
 
 /* Xlib ends the process when the X server goes away: its I/O error
@@ -224,8 +212,8 @@ static const char *desktop_driver(void)
 static int display_on(struct igl_context *c)
 {
     const char *driver;
-    if (c->display_state == DISPLAY_UNKNOWN) {
-        c->display_state = DISPLAY_OFF;
+    if (c->display_state == IGL_DISPLAY_UNKNOWN) {
+        c->display_state = IGL_DISPLAY_OFF;
         if (!wanted(c))
             return 0;
         if (!(driver = desktop_driver())) {
@@ -246,20 +234,9 @@ static int display_on(struct igl_context *c)
 #ifdef IGL_HAVE_X11
         XSetIOErrorHandler(x_connection_lost);
 #endif
-        c->display_state = DISPLAY_ON;
+        c->display_state = IGL_DISPLAY_ON;
     }
-    return c->display_state == DISPLAY_ON;
-}
-
-int igl_display_active(struct igl_context *c)
-{
-    return c->display_state == DISPLAY_ON;
-}
-
-int irisgl_window_shown(void)
-{
-    struct igl_context *c = igl_context();
-    return c->cur && c->cur->shown;
+    return c->display_state == IGL_DISPLAY_ON;
 }
 
 /* The desktop's y runs down from the top of the IRIS screen. */
@@ -560,7 +537,7 @@ static void poll_desktop(struct igl_context *c, struct igl_window *unused,
         handle(c, &e);
         n++;
     }
-    while (c->display_state == DISPLAY_ON && SDL_PollEvent(&e)) {
+    while (c->display_state == IGL_DISPLAY_ON && SDL_PollEvent(&e)) {
         handle(c, &e);
         n++;
     }
@@ -577,7 +554,7 @@ static void poll_desktop(struct igl_context *c, struct igl_window *unused,
 int igl_display_poll(struct igl_context *c, int wait_ms)
 {
     int io = wait_ms;
-    if (c->display_state != DISPLAY_ON ||
+    if (c->display_state != IGL_DISPLAY_ON ||
         guarded(c, poll_desktop, NULL, &io) < 0)
         return 0;
     return io;
@@ -598,7 +575,7 @@ long igl_display_menu(struct igl_context *c, long pup, long **path)
     int x, y, was_down, io;
     long n = 0;
     *path = NULL;
-    if (c->display_state != DISPLAY_ON || !w || !w->shown)
+    if (c->display_state != IGL_DISPLAY_ON || !w || !w->shown)
         return -1;
     pointer_in_window(c, w, &x, &y);
     if (!igl_popup_open(c, &menu, pup, x, y, w->fb.width, w->fb.height))
@@ -610,7 +587,7 @@ long igl_display_menu(struct igl_context *c, long pup, long **path)
      * release of the button that brought it up (or, when the button was
      * already up, of the next press). */
     was_down = SDL_GetMouseState(NULL, NULL) != 0;
-    while (c->display_state == DISPLAY_ON && w->shown) {
+    while (c->display_state == IGL_DISPLAY_ON && w->shown) {
         Uint32 buttons;
         io = 20;
         if (guarded(c, poll_desktop, NULL, &io) < 0 || !w->shown)

@@ -2,8 +2,8 @@
 /*
  * image.c - the image-output stage's front door (see image.h).
  *
- * Owns: choosing the format from the file name, checking the image
- * description, the one-line error messages, and the one way a frame
+ * Owns: choosing the format from the file name (image_check.c checks the
+ * image and words the errors), and the one way a frame
  * reaches a file: through a fresh temporary in the target's directory,
  * made, registered and renamed into place by tempfile.c (the registry the
  * tools write through too), so a fatal signal removes it and a reader (or
@@ -26,50 +26,6 @@
 typedef int (*writer_fn)(int fd, const char *name,
                          const struct igl_image *img, char *err,
                          size_t errlen);
-
-int igl_image_fail(char *err, size_t errlen, const char *name,
-                   const char *fmt, ...)
-{
-    va_list ap;
-    int n;
-
-    if (!err || errlen == 0)
-        return -1;
-    n = snprintf(err, errlen, "cannot write %s: ", name ? name : "(no name)");
-    if (n >= 0 && (size_t)n < errlen) {
-        va_start(ap, fmt);
-        vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-        va_end(ap);
-    }
-    /* The caller prints this as one line of a log; a path or a library
-     * message with a newline in it must not break that. */
-    for (char *p = err; *p; p++)
-        if ((unsigned char)*p < 0x20 || *p == 0x7f)
-            *p = '?';
-    return -1;
-}
-
-int igl_image_check(const struct igl_image *img, const char *name,
-                    char *err, size_t errlen)
-{
-    if (!img)
-        return igl_image_fail(err, errlen, name, "no image");
-    if (img->width <= 0 || img->height <= 0)
-        return igl_image_fail(err, errlen, name, "bad image size %dx%d",
-                              img->width, img->height);
-    /* Both sides are bounded first, so the product below is at most
-     * 2^32 and cannot overflow size_t on any machine this builds for. */
-    if (img->width > IGL_IMAGE_MAX_SIDE || img->height > IGL_IMAGE_MAX_SIDE ||
-        (uint64_t)img->width * (uint64_t)img->height > IGL_IMAGE_MAX_PIXELS)
-        return igl_image_fail(err, errlen, name,
-                              "image size %dx%d is too large (at most %d "
-                              "per side and %zu pixels)",
-                              img->width, img->height, IGL_IMAGE_MAX_SIDE,
-                              (size_t)IGL_IMAGE_MAX_PIXELS);
-    if (!img->rgba)
-        return igl_image_fail(err, errlen, name, "no pixels");
-    return 0;
-}
 
 /* The writer for path's extension, or NULL.  Only the last component is
  * looked at, so "out.png/frame" has no extension. */

@@ -185,8 +185,8 @@ static float *eye_depth(const struct igl_window *w)
 
 /* Writes w's visible frame for path: renamed into place, or (tmp not
  * NULL) left in a registered temporary whose name goes to *tmp. */
-static int write_frame(struct igl_context *c, struct igl_window *w,
-                       const char *path, char **tmp, const char *call)
+int igl_output_write_temp(struct igl_context *c, struct igl_window *w,
+                          const char *path, char **tmp, const char *call)
 {
     struct igl_image img;
     char err[512];
@@ -226,7 +226,7 @@ static int write_frame(struct igl_context *c, struct igl_window *w,
 int igl_output_write(struct igl_context *c, struct igl_window *w,
                      const char *path, const char *call)
 {
-    return write_frame(c, w, path, NULL, call);
+    return igl_output_write_temp(c, w, path, NULL, call);
 }
 
 static void write_numbered(struct igl_context *c, struct igl_window *w,
@@ -276,7 +276,6 @@ void igl_output_swapped(struct igl_context *c, struct igl_window *w)
     c->pace.writing = 1;
     write_numbered(c, w, "swapbuffers");
     c->pace.writing = 0;
-    igl_pace_swapped(c, w);    /* IRISGL_FRAMES, IRISGL_SECONDS (pace.c) */
 }
 
 void igl_output_flush(struct igl_context *c, struct igl_window *w,
@@ -284,40 +283,4 @@ void igl_output_flush(struct igl_context *c, struct igl_window *w,
 {
     if (!w->config.doublebuffer && w->dirty)
         write_numbered(c, w, call);
-}
-
-/* ---- extensions ------------------------------------------------------ */
-
-int irisgl_save_frame(const char *path)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "irisgl_save_frame");
-    if (!w)
-        return -1;
-    if (!path || !*path) {
-        igl_warn(c, "irisgl_save_frame", "no path given");
-        return -1;
-    }
-    return igl_output_write(c, w, path, "irisgl_save_frame");
-}
-
-int irisgl_save_frame_temp(const char *path, char **tmp)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "irisgl_save_frame_temp");
-    if (!w)
-        return -1;
-    if (!path || !*path || !tmp) {
-        igl_warn(c, "irisgl_save_frame_temp", "no path given");
-        return -1;
-    }
-    return write_frame(c, w, path, tmp, "irisgl_save_frame_temp");
-}
-
-void irisgl_set_output(const char *path)
-{
-    struct igl_context *c = igl_context();
-    free(c->output_path);
-    c->output_path = path && *path ? igl_strdup(path) : NULL;
-    c->output_set_by_call = 1;
 }

@@ -17,13 +17,20 @@ void igl_output_init(struct igl_context *c);
  * when output was asked for and not one frame could be written. */
 void igl_output_at_exit(struct igl_context *c);
 
-/* A double-buffered window just swapped: write its new visible frame. */
+/* A double-buffered window just swapped: write its new visible frame
+ * (the caller then tells pacing, igl_pace_swapped). */
 void igl_output_swapped(struct igl_context *c, struct igl_window *w);
 
 /* gflush, finish, gexit, winclose, exit: write a single-buffered window
  * that changed since it was last written; call names the trigger. */
 void igl_output_flush(struct igl_context *c, struct igl_window *w,
                       const char *call);
+
+/* Writes w's visible frame to path, or with tmp set to a registered
+ * temporary beside path whose name goes to *tmp (irisgl_save_frame_temp);
+ * 0 or -1 (after one warning). */
+int igl_output_write_temp(struct igl_context *c, struct igl_window *w,
+                          const char *path, char **tmp, const char *call);
 
 /* Writes w's visible frame to path; 0 or -1 (after one warning). */
 int igl_output_write(struct igl_context *c, struct igl_window *w,

@@ -20,19 +20,11 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "context.h"
 #include "display.h"
 #include "output.h"
 #include "tempfile.h"
-
-static double monotonic(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 /* Runs in the fatal-signal handler of tempfile.c, before the temporaries
  * are removed and the process dies of the signal.  Every frame boundary
@@ -61,7 +53,7 @@ static void signal_frame(int sig)
 void igl_pace_init(struct igl_context *c)
 {
     const char *s = getenv("IRISGL_SECONDS");
-    c->pace.start = monotonic();
+    c->pace.start = igl_pace_clock();
     if (s && *s) {
         char *end;
         double v = strtod(s, &end);
@@ -73,11 +65,6 @@ void igl_pace_init(struct igl_context *c)
     }
     signalled = c;
     igl_tempfile_set_signal_hook(signal_frame);
-}
-
-double igl_pace_now(struct igl_context *c)
-{
-    return monotonic() - c->pace.start;
 }
 
 static int out_of_time(struct igl_context *c)

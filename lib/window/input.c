@@ -1,14 +1,13 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * input.c - input devices and the event queue.
+ * input.c - the input entry points: qdevice, qread, qtest, getvaluator,
+ * setvaluator, noise, getbutton, tie, getdev and the rest, over the
+ * queue and device state that queue.c keeps.
  *
- * Owns the state of every button (pressed or not) and valuator (value,
- * range, noise), ties, the input focus, the timers (TIMER0..TIMER3), and
- * the queue that qread reads.
- * Input comes from the event script (events.c), from qenter, and from
- * the window manager (window.c: REDRAW, INPUTCHANGE).  As in IRIS GL, a
- * device's state changes whether or not it is queued, but only queued
- * devices put events in the queue (qdevice(3G)).
+ * Input comes from the event script (events.c), from qenter, from the
+ * live display and from the window manager (window.c: REDRAW,
+ * INPUTCHANGE).  Every look at the queue or the devices is also where a
+ * program that has no frames meets IRISGL_SECONDS (igl_pace_poll).
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -28,112 +27,7 @@ static int queue_flags(struct igl_context *c)
     return c->queued != NULL;
 }
 
-/* qgetfd's descriptor holds one byte while the queue is not empty, so
- * select or poll on it wakes when events wait. */
-static void update_fd(struct igl_context *c)
-{
-    struct igl_input *in = &c->input;
-    char byte = 0;
-    if (!in->qfd_open)
-        return;
-    if (c->nevents > 0 && !in->qfd_readable) {
-        if (write(in->qfd[1], &byte, 1) == 1)
-            in->qfd_readable = 1;
-    } else if (c->nevents == 0 && in->qfd_readable) {
-        if (read(in->qfd[0], &byte, 1) == 1)
-            in->qfd_readable = 0;
-    }
-}
-
-void igl_input_enqueue(struct igl_context *c, Device dev, short val)
-{
-    void *grown = igl_grow(c->events, &c->events_cap, (size_t)c->nevents + 1,
-                           sizeof *c->events);
-    if (!grown) {
-        igl_warn(c, "qenter", "out of memory; event dropped");
-        return;
-    }
-    c->events = grown;
-    c->events[c->nevents].dev = dev;
-    c->events[c->nevents].val = val;
-    c->nevents++;
-    update_fd(c);
-}
-
-void igl_input_event(struct igl_context *c, Device dev, short val)
-{
-    if (c->queued && c->queued[dev])
-        igl_input_enqueue(c, dev, val);
-}
-
 /* ---- timers ---------------------------------------------------------- */
-
-/* qdevice(3G): "The maximum number of queue entries is 50"; a program
- * that fell behind its timer gets no more than that many at once. */
-#define TIMER_CATCH_UP 50
-
-static int timer_queued(const struct igl_context *c, int k)
-{
-    return c->queued && c->queued[TIMER0 + k];
-}
-
-static long timer_period(const struct igl_input *in, int k)
-{
-    return in->timer_period[k] > 0 ? in->timer_period[k] : 1;
-}
-
-/* n ticks pass: each queued timer makes an event every period ticks.
- * The event's value is 0 (the manual gives a timer event no value). */
-static void ticks_pass(struct igl_context *c, long n)
-{
-    struct igl_input *in = &c->input;
-    for (int k = 0; k < TIMCOUNT; k++) {
-        long p, due;
-        if (!timer_queued(c, k))
-            continue;
-        p = timer_period(in, k);
-        in->timer_ticks[k] += n;
-        due = in->timer_ticks[k] / p;
-        in->timer_ticks[k] %= p;
-        for (long e = 0; e < due && e < TIMER_CATCH_UP; e++)
-            igl_input_enqueue(c, (Device)(TIMER0 + k), 0);
-    }
-}
-
-/* Ticks until the next timer event; 0 when no timer is queued. */
-static long ticks_to_next_timer(const struct igl_context *c)
-{
-    long best = 0;
-    for (int k = 0; k < TIMCOUNT; k++) {
-        long left;
-        if (!timer_queued(c, k))
-            continue;
-        left = timer_period(&c->input, k) - c->input.timer_ticks[k];
-        if (best == 0 || left < best)
-            best = left;
-    }
-    return best;
-}
-
-void igl_input_frame_ticks(struct igl_context *c)
-{
-    if (igl_display_active(c))
-        igl_input_clock(c);
-    else
-        ticks_pass(c, 1);
-}
-
-void igl_input_clock(struct igl_context *c)
-{
-    long now;
-    if (!igl_display_active(c))
-        return;
-    now = (long)(igl_pace_now(c) * 60.0);
-    if (now > c->input.retraces) {
-        ticks_pass(c, now - c->input.retraces);
-        c->input.retraces = now;
-    }
-}
 
 /* A headless program waiting for input while a timer is queued: the
  * wait lasts until the timer's next event or the script's next one,
@@ -143,16 +37,16 @@ void igl_input_clock(struct igl_context *c)
 static int wait_for_timer(struct igl_context *c)
 {
     long dt, ahead;
-    if (igl_display_active(c) || (dt = ticks_to_next_timer(c)) == 0)
+    if (igl_display_active(c) || (dt = igl_input_ticks_to_timer(c)) == 0)
         return 0;
     ahead = igl_events_frames_ahead(c);
     if (ahead >= 0 && ahead <= dt) {
         /* The script's event first (the pump delivers it next). */
-        ticks_pass(c, ahead);
+        igl_input_ticks_pass(c, ahead);
         return 0;
     }
     igl_events_skip_frames(c, dt);
-    ticks_pass(c, dt);
+    igl_input_ticks_pass(c, dt);
     return 1;
 }
 
@@ -209,7 +103,7 @@ void qreset(void)
 {
     struct igl_context *c = igl_context();
     c->nevents = 0;
-    update_fd(c);
+    igl_input_queue_changed(c);
 }
 
 static Device pop_event(struct igl_context *c, short *data)
@@ -220,7 +114,7 @@ static Device pop_event(struct igl_context *c, short *data)
     memmove(c->events, c->events + 1,
             (size_t)(c->nevents - 1) * sizeof *c->events);
     c->nevents--;
-    update_fd(c);
+    igl_input_queue_changed(c);
     return dev;
 }
 
@@ -244,7 +138,7 @@ static void wait_for_event(struct igl_context *c, const char *call)
         if (!igl_display_active(c))
             break;
         /* A queued timer ticks at each retrace: wake for the next. */
-        igl_display_poll(c, ticks_to_next_timer(c) ? 16 : 100);
+        igl_display_poll(c, igl_input_ticks_to_timer(c) ? 16 : 100);
         igl_input_clock(c);
     }
     if (c->nevents == 0) {
@@ -298,81 +192,9 @@ long qgetfd(void)
         }
         in->qfd_open = 1;
         igl_events_pump(c, 0);
-        update_fd(c);
+        igl_input_queue_changed(c);
     }
     return in->qfd[0];
-}
-
-/* ---- valuators ------------------------------------------------------- */
-
-static struct igl_valuator *valuator(struct igl_context *c, Device dev)
-{
-    struct igl_input *in = &c->input;
-    struct igl_valuator *v;
-    for (long i = 0; i < in->nvaluators; i++)
-        if (in->valuators[i].dev == dev)
-            return &in->valuators[i];
-    v = igl_grow(in->valuators, &in->valuators_cap,
-                 (size_t)in->nvaluators + 1, sizeof *v);
-    if (!v)
-        return NULL;
-    in->valuators = v;
-    v = &in->valuators[in->nvaluators++];
-    memset(v, 0, sizeof *v);
-    v->dev = dev;
-    v->min = -32768;
-    v->max = 32767;
-    /* The pointer starts in the middle of the screen. */
-    if (dev == MOUSEX || dev == CURSORX) {
-        v->value = IGL_SCREEN_WIDTH / 2;
-        v->min = 0;
-        v->max = IGL_SCREEN_WIDTH - 1;
-    } else if (dev == MOUSEY || dev == CURSORY) {
-        v->value = IGL_SCREEN_HEIGHT / 2;
-        v->min = 0;
-        v->max = IGL_SCREEN_HEIGHT - 1;
-    }
-    v->last_queued = v->value;
-    return v;
-}
-
-long igl_input_value(struct igl_context *c, Device dev)
-{
-    struct igl_valuator *v;
-    /* The cursor valuators follow what the cursor is attached to. */
-    if (dev == CURSORX && c->cursors.vx && c->cursors.vx != CURSORX)
-        dev = c->cursors.vx;
-    else if (dev == CURSORY && c->cursors.vy && c->cursors.vy != CURSORY)
-        dev = c->cursors.vy;
-    v = valuator(c, dev);
-    return v ? v->value : 0;
-}
-
-void igl_input_valuator(struct igl_context *c, Device dev, long value)
-{
-    struct igl_valuator *v = valuator(c, dev);
-    long moved;
-    if (!v)
-        return;
-    if (value < v->min)
-        value = v->min;
-    if (value > v->max)
-        value = v->max;
-    v->value = value;
-    moved = value - v->last_queued;
-    if (moved < 0)
-        moved = -moved;
-    /* noise(3G): a valuator must move at least delta to be queued. */
-    if (c->queued && c->queued[dev] && moved > 0 && moved >= v->noise) {
-        igl_input_enqueue(c, dev, (short)value);
-        v->last_queued = value;
-    }
-}
-
-void igl_input_move(struct igl_context *c, long x, long y)
-{
-    igl_input_valuator(c, MOUSEX, x);
-    igl_input_valuator(c, MOUSEY, y);
 }
 
 long getvaluator(Device dev)
@@ -395,7 +217,7 @@ void setvaluator(Device dev, short init, short vmin, short vmax)
                  "valuator and a range (ignored)", (unsigned)dev, vmin, vmax);
         return;
     }
-    if (!(v = valuator(c, dev)))
+    if (!(v = igl_input_valuator_state(c, dev)))
         return;
     v->min = vmin;
     v->max = vmax;
@@ -417,41 +239,8 @@ void noise(Device v, short delta)
         c->input.timer_period[v - TIMER0] = delta;
         return;
     }
-    if ((val = valuator(c, v)))
+    if ((val = igl_input_valuator_state(c, v)))
         val->noise = delta;
-}
-
-/* ---- buttons --------------------------------------------------------- */
-
-static int buttons(struct igl_context *c)
-{
-    if (!c->input.buttons)
-        c->input.buttons = calloc(65536 / 8, 1);
-    return c->input.buttons != NULL;
-}
-
-void igl_input_button(struct igl_context *c, Device dev, int down)
-{
-    unsigned char bit = (unsigned char)(1u << (dev & 7));
-    if (!buttons(c))
-        return;
-    if (down)
-        c->input.buttons[dev >> 3] |= bit;
-    else
-        c->input.buttons[dev >> 3] &= (unsigned char)~bit;
-    if (!(c->queued && c->queued[dev]))
-        return;
-    igl_input_enqueue(c, dev, (short)(down != 0));
-    /* tie(3G): the button's entry, then v1's, then v2's. */
-    for (long i = 0; i < c->input.nties; i++) {
-        const struct igl_tie *t = &c->input.ties[i];
-        if (t->button != dev)
-            continue;
-        if (t->v1)
-            igl_input_enqueue(c, t->v1, (short)igl_input_value(c, t->v1));
-        if (t->v2)
-            igl_input_enqueue(c, t->v2, (short)igl_input_value(c, t->v2));
-    }
 }
 
 Boolean getbutton(Device dev)
@@ -512,56 +301,6 @@ void getdev(long n, const Device devs[], short vals[])
         else
             vals[i] = 0;
     }
-}
-
-/* ---- keys, focus, quitting ------------------------------------------- */
-
-/* The key that types each character, on the IRIS keyboard. */
-Device igl_input_key_for_char(int ch)
-{
-    static const char letters[] = "abcdefghijklmnopqrstuvwxyz";
-    static const Device letter_keys[26] = {
-        AKEY, BKEY, CKEY, DKEY, EKEY, FKEY, GKEY, HKEY, IKEY, JKEY, KKEY,
-        LKEY, MKEY, NKEY, OKEY, PKEY, QKEY, RKEY, SKEY, TKEY, UKEY, VKEY,
-        WKEY, XKEY, YKEY, ZKEY
-    };
-    static const Device digit_keys[10] = {
-        ZEROKEY, ONEKEY, TWOKEY, THREEKEY, FOURKEY, FIVEKEY, SIXKEY,
-        SEVENKEY, EIGHTKEY, NINEKEY
-    };
-    static const char punct[] = ";,-['./=`]\\";
-    static const Device punct_keys[] = {
-        SEMICOLONKEY, COMMAKEY, MINUSKEY, LEFTBRACKETKEY, QUOTEKEY,
-        PERIODKEY, VIRGULEKEY, EQUALKEY, ACCENTGRAVEKEY, RIGHTBRACKETKEY,
-        BACKSLASHKEY
-    };
-    const char *p;
-    if (ch >= 'A' && ch <= 'Z')
-        ch += 'a' - 'A';
-    if (ch >= '0' && ch <= '9')
-        return digit_keys[ch - '0'];
-    if (ch && (p = strchr(letters, ch)))
-        return letter_keys[p - letters];
-    if (ch && (p = strchr(punct, ch)))
-        return punct_keys[p - punct];
-    return 0;
-}
-
-int igl_input_winquit(struct igl_context *c, long gid)
-{
-    if (!c->queued || !(c->queued[WINQUIT] || c->queued[WINSHUT]))
-        return 0;
-    igl_input_event(c, c->queued[WINQUIT] ? WINQUIT : WINSHUT, (short)gid);
-    return 1;
-}
-
-
-void igl_input_focus(struct igl_context *c, long gid)
-{
-    if (c->input.focus == gid)
-        return;
-    c->input.focus = gid;
-    igl_input_event(c, INPUTCHANGE, (short)gid);
 }
 
 /* ---- hardware with no counterpart headless --------------------------- */

@@ -75,6 +75,21 @@ long igl_input_value(struct igl_context *c, Device dev);
 /* The input focus moves to gid (0: away from every window). */
 void igl_input_focus(struct igl_context *c, long gid);
 
+/* The queue changed: qgetfd's descriptor is made readable while events
+ * wait and drained when none do. */
+void igl_input_queue_changed(struct igl_context *c);
+
+/* Valuator dev's state, made with its defaults on first use; NULL when
+ * memory runs out. */
+struct igl_valuator *igl_input_valuator_state(struct igl_context *c,
+                                              Device dev);
+
+/* n timer ticks pass: each queued timer makes an event every period
+ * ticks; and the ticks until the next timer event, 0 with no timer
+ * queued. */
+void igl_input_ticks_pass(struct igl_context *c, long n);
+long igl_input_ticks_to_timer(const struct igl_context *c);
+
 /* The key (AKEY...) that types the character ch, or 0. */
 Device igl_input_key_for_char(int ch);
 
@@ -183,7 +198,9 @@ struct igl_pace {
 
 void igl_pace_init(struct igl_context *c);
 
-/* Seconds since the library started (monotonic clock). */
+/* Seconds on the monotonic clock, and since the library started
+ * (pace_clock.c). */
+double igl_pace_clock(void);
 double igl_pace_now(struct igl_context *c);
 
 /* A double-buffered window swapped: one frame. */

@@ -30,21 +30,6 @@
 #include "state.h"
 #include "bands.h"
 
-/* ---- windows --------------------------------------------------------- */
-
-static struct igl_window *find_window(struct igl_context *c, long gid,
-                                      long *index)
-{
-    for (long i = 0; i < c->nwindows; i++) {
-        if (c->windows[i]->gid == gid) {
-            if (index)
-                *index = i;
-            return c->windows[i];
-        }
-    }
-    return NULL;
-}
-
 /* A size the program left to the window manager (no prefsize or
  * prefposition): the whole screen, as the window manager's "sweep" would
  * give at most, fitted to maxsize, keepaspect, stepunit/fudge and
@@ -213,7 +198,7 @@ static long open_screen(struct igl_context *c, const char *call)
 long swinopen(long parent)
 {
     struct igl_context *c = igl_context();
-    struct igl_window *p = find_window(c, parent, NULL), *w;
+    struct igl_window *p = igl_window_find(c, parent, NULL), *w;
     if (!p) {
         igl_warn(c, "swinopen", "no parent window %ld (ignored)", parent);
         return -1;
@@ -250,7 +235,7 @@ void winclose(long gid)
     if (igl_refused_in_handler(c, c->closing_by ? c->closing_by
                                                 : "winclose"))
         return;
-    w = find_window(c, gid, &i);
+    w = igl_window_find(c, gid, &i);
     if (!w) {
         igl_warn(c, "winclose", "no window %ld (ignored)", gid);
         return;
@@ -264,7 +249,7 @@ void winclose(long gid)
             break;
         winclose(c->windows[k]->gid);
     }
-    find_window(c, gid, &i);
+    igl_window_find(c, gid, &i);
     igl_output_flush(c, w, c->closing_by ? c->closing_by : "winclose");
     memmove(&c->windows[i], &c->windows[i + 1],
             (size_t)(c->nwindows - i - 1) * sizeof *c->windows);
@@ -281,7 +266,7 @@ void winclose(long gid)
 void winset(long gid)
 {
     struct igl_context *c = igl_context();
-    struct igl_window *w = find_window(c, gid, NULL);
+    struct igl_window *w = igl_window_find(c, gid, NULL);
     if (!w) {
         igl_warn(c, "winset", "no window %ld (ignored)", gid);
         return;
@@ -293,24 +278,6 @@ long winget(void)
 {
     struct igl_context *c = igl_context();
     return c->cur ? c->cur->gid : 0;
-}
-
-/* gl_winat and winat (SGI's libgl, not in gl.h; mex and 4Sight programs
- * use them to find the window under the cursor): the gid of the nearest
- * window in the stacking order whose screen rectangle holds the point,
- * 0 over the bare screen.  noport windows are never on the screen. */
-struct igl_window *igl_window_at(struct igl_context *c, long x, long y)
-{
-    struct igl_window *best = NULL;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
-        if (w->noport || x < w->x || y < w->y || x - w->x >= w->fb.width ||
-            y - w->y >= w->fb.height)
-            continue;
-        if (!best || w->stack > best->stack)
-            best = w;
-    }
-    return best;
 }
 
 long gl_winat(Screencoord x, Screencoord y)
@@ -377,7 +344,7 @@ void winpush(void)
 long windepth(long gid)
 {
     struct igl_context *c = igl_context();
-    struct igl_window *w = find_window(c, gid, NULL);
+    struct igl_window *w = igl_window_find(c, gid, NULL);
     long depth = 1;
     if (!w) {
         igl_warn(c, "windepth", "no window %ld", gid);
@@ -624,172 +591,6 @@ void setmonitor(short type)
     c->monitor = type;
 }
 
-/* ---- configuration --------------------------------------------------- */
-
-static struct igl_window *config_window(const char *call)
-{
-    return igl_window_for(igl_context(), call);
-}
-
-void RGBmode(void)
-{
-    struct igl_window *w = config_window("RGBmode");
-    if (w)
-        w->pending.rgb = 1;
-}
-
-void cmode(void)
-{
-    struct igl_window *w = config_window("cmode");
-    if (w)
-        w->pending.rgb = 0;
-}
-
-void doublebuffer(void)
-{
-    struct igl_window *w = config_window("doublebuffer");
-    if (w)
-        w->pending.doublebuffer = 1;
-}
-
-void singlebuffer(void)
-{
-    struct igl_window *w = config_window("singlebuffer");
-    if (w)
-        w->pending.doublebuffer = 0;
-}
-
-void gconfig(void)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "gconfig");
-    if (!w || igl_refused_in_handler(c, "gconfig"))
-        return;
-    igl_bands_sync(c);          /* buffers may be freed */
-    if (w->pending.doublebuffer != w->config.doublebuffer &&
-        igl_frame_alloc(&w->fb, w->fb.width, w->fb.height,
-                        w->pending.doublebuffer) < 0) {
-        igl_warn(c, "gconfig", "out of memory; configuration unchanged");
-        return;
-    }
-    w->config = w->pending;
-    igl_state_default_buffers(&w->st, w->config.doublebuffer);
-    /* cpack(3G): gconfig sets all RGB components to zero; the colour map
-     * is not changed (gconfig(3G)). */
-    w->st.color[0] = w->st.color[1] = w->st.color[2] = 0.0f;
-    w->st.color[3] = 1.0f;
-    w->st.color_index = 0;
-    igl_planes_gconfig(c, w);
-}
-
-long getdisplaymode(void)
-{
-    struct igl_window *w = config_window("getdisplaymode");
-    if (!w)
-        return 0;
-    if (w->config.rgb)
-        return w->config.doublebuffer ? 5 : 0;     /* DMRGBDOUBLE, DMRGB */
-    return w->config.doublebuffer ? 2 : 1;         /* DMDOUBLE, DMSINGLE */
-}
-
-long getplanes(void)
-{
-    struct igl_window *w = config_window("getplanes");
-    return w ? igl_planes_count(igl_context(), w, w->st.drawmode)
-             : IGL_CMAP_PLANES;
-}
-
-void swapbuffers(void)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "swapbuffers");
-    /* swapbuffers(3G): ignored in single-buffer mode. */
-    if (!w || !w->config.doublebuffer)
-        return;
-    igl_bands_sync(c);
-    igl_frame_swap(w);
-    igl_output_swapped(c, w);
-}
-
-long getbuffer(void)
-{
-    struct igl_window *w = config_window("getbuffer");
-    long b = 0;
-    /* getbuffer(3G): 0 "if the system is not in double buffer mode". */
-    if (!w || !w->config.doublebuffer)
-        return 0;
-    if (w->st.draw_back)
-        b |= 1;                                     /* BCKBUFFER */
-    if (w->st.draw_front)
-        b |= 2;                                     /* FRNTBUFFER */
-    return b;
-}
-
-long getgdesc(long inquiry)
-{
-    switch (inquiry) {
-    case GD_XPMAX: return IGL_SCREEN_WIDTH;
-    case GD_YPMAX: return IGL_SCREEN_HEIGHT;
-    case GD_XMMAX: return 360;                      /* 19-inch monitor, mm */
-    case GD_YMMAX: return 290;
-    case GD_ZMIN: return IGL_ZMIN;
-    case GD_ZMAX: return IGL_ZMAX;
-    case GD_BITS_NORM_SNG_RED: case GD_BITS_NORM_SNG_GREEN:
-    case GD_BITS_NORM_SNG_BLUE: case GD_BITS_NORM_DBL_RED:
-    case GD_BITS_NORM_DBL_GREEN: case GD_BITS_NORM_DBL_BLUE:
-    case GD_BITS_NORM_SNG_ALPHA: case GD_BITS_NORM_DBL_ALPHA:
-        return 8;
-    case GD_BITS_NORM_SNG_CMODE: case GD_BITS_NORM_DBL_CMODE: return 12;
-    case GD_BITS_NORM_ZBUFFER: return 24;
-    case GD_BLEND: return 1;
-    case GD_NVERTEX_POLY: return GD_NOLIMIT;
-    case GD_LIGHTING_TWOSIDE: return 1;
-    default: return igl_fragment_gdesc(inquiry);
-    }
-}
-
-long getgconfig(long buffer)
-{
-    struct igl_window *w = config_window("getgconfig");
-    if (!w)
-        return 0;
-    switch (buffer) {
-    case GC_BITS_CMODE: return w->config.rgb ? 0 : 12;
-    case GC_BITS_RED: case GC_BITS_GREEN: case GC_BITS_BLUE:
-    case GC_BITS_ALPHA:
-        return w->config.rgb ? 8 : 0;
-    case GC_BITS_ZBUFFER: return 24;
-    case GC_ZMIN: return IGL_ZMIN;
-    case GC_ZMAX: return IGL_ZMAX;
-    case GC_DOUBLE: return w->config.doublebuffer;
-    default: return 0;
-    }
-}
-
-long gversion(char v[12])
-{
-    if (v)
-        snprintf(v, 12, "GL4DG-irisg");
-    return 0;
-}
-
-/* A program that never swaps shows its frame when it flushes. */
-void gflush(void)
-{
-    struct igl_context *c = igl_context();
-    igl_bands_sync(c);
-    igl_pace_boundary(c, NULL, "gflush");
-    igl_pace_poll(c);           /* IRISGL_SECONDS, when no frame ended */
-}
-
-void finish(void)
-{
-    struct igl_context *c = igl_context();
-    igl_bands_sync(c);
-    igl_pace_boundary(c, NULL, "finish");
-    igl_pace_poll(c);
-}
-
 void gexit(void)
 {
     struct igl_context *c = igl_context();
@@ -839,40 +640,3 @@ void greset(void)
     reset_state(c, "greset");
 }
 
-void glcompat(long mode, long value)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w;
-    if (mode == GLC_OLDPOLYGON) {
-        w = igl_window_for(c, "glcompat");
-        if (w)
-            w->st.oldpolygon = value != 0;
-    } else if (mode == GLC_ZRANGEMAP && value != 0) {
-        igl_warn(c, "glcompat", "GLC_ZRANGEMAP is not supported; lsetdepth "
-                 "takes GD_ZMIN..GD_ZMAX values (ignored)");
-    }
-}
-
-/* Subpixel vertex positions are always used; concave polygons are always
- * filled correctly (even-odd). */
-void subpixel(Boolean b) { (void)b; }
-void concave(Boolean b) { (void)b; }
-
-/* ---- framebuffer access ---------------------------------------------- */
-
-int irisgl_get_framebuffer(irisgl_framebuffer *fb)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "irisgl_get_framebuffer");
-    if (!w || !fb)
-        return -1;
-    igl_bands_sync(c);
-    fb->width = w->fb.width;
-    fb->height = w->fb.height;
-    fb->front = igl_frame_visible(w);
-    fb->back = w->fb.color[1] ? w->fb.color[1 - w->fb.front] : fb->front;
-    fb->z = w->fb.z;
-    fb->zmin = IGL_ZMIN;
-    fb->zmax = IGL_ZMAX;
-    return 0;
-}
