@@ -31,11 +31,12 @@ static void on_warning(const char *msg, void *user)
     warnings++;
 }
 
+/* Closing the current window makes the last one opened current, so
+ * this closes every window (winget is 0 with none open). */
 static void close_all(void)
 {
-    struct igl_context *c = igl_context();
-    while (c->nwindows > 0)
-        winclose(c->windows[c->nwindows - 1]->gid);
+    for (long gid; (gid = winget()) != 0;)
+        winclose(gid);
     qreset();
 }
 
@@ -170,7 +171,6 @@ static void test_size_constraints(void)
 
 static void test_subwindows_and_stacking(void)
 {
-    struct igl_context *c = igl_context();
     long w, h, x, y;
     prefposition(100, 499, 200, 399);
     long parent = winopen("parent");
@@ -189,18 +189,28 @@ static void test_subwindows_and_stacking(void)
     long other = winopen("other");
     winset(parent);
     winpush();
-    long pushed = c->cur->stack;
     winset(other);
     winpop();
-    long popped = c->cur->stack;
-    for (long i = 0; i < c->nwindows; i++) {
-        if (c->windows[i]->gid != parent)
-            CHECK(c->windows[i]->stack > pushed, "window %ld below a "
-                  "pushed one", c->windows[i]->gid);
-        if (c->windows[i]->gid != other)
-            CHECK(c->windows[i]->stack < popped, "window %ld above a "
-                  "popped one", c->windows[i]->gid);
-    }
+    /* windepth(3G): 1 is the frontmost of the four windows; the pushed
+     * one is behind all three others, the popped one in front of them. */
+    CHECK(windepth(parent) == 4, "pushed window at depth %ld",
+          windepth(parent));
+    CHECK(windepth(other) == 1, "popped window at depth %ld",
+          windepth(other));
+    /* Between them, in the order they opened: the later one in front. */
+    CHECK(windepth(full) == 2 && windepth(sub) == 3,
+          "subwindows at depths %ld and %ld", windepth(sub), windepth(full));
+    /* (300, 300) lies in the parent, its full-size subwindow and the
+     * screen-sized other window: the popped one is on top there. */
+    CHECK(gl_winat(300, 300) == other, "gl_winat over the popped window: "
+          "%ld", gl_winat(300, 300));
+    winset(other);
+    winpush();
+    CHECK(gl_winat(300, 300) == full && gl_winat(115, 225) == full &&
+          gl_winat(50, 50) == other && gl_winat(-1, 50) == 0,
+          "gl_winat with the big window pushed: %ld, %ld, %ld, %ld",
+          gl_winat(300, 300), gl_winat(115, 225), gl_winat(50, 50),
+          gl_winat(-1, 50));
     winclose(parent);
     warn_mark = irisgl_warning_count();
     winset(sub);
@@ -210,19 +220,28 @@ static void test_subwindows_and_stacking(void)
     close_all();
 }
 
+/* The window manager's record of window gid (window.h's door): headless
+ * no call reads titles back, so the test looks there. */
+static const struct igl_window *managed(long gid)
+{
+    return igl_window_find(igl_context(), gid, NULL);
+}
+
 static void test_titles_monitor_noport(void)
 {
-    struct igl_context *c = igl_context();
     char dir[] = "/tmp/irisgl-noport.XXXXXX", path[64];
-    winopen("first");
+    const struct igl_window *w;
+    long gid = winopen("first");
     wintitle("second");
     icontitle("icon");
-    CHECK(strcmp(c->cur->title, "second") == 0, "wintitle: %s",
-          c->cur->title);
-    CHECK(strcmp(c->cur->icon_title, "icon") == 0, "icontitle");
+    w = managed(gid);
+    CHECK(w && strcmp(w->title, "second") == 0, "wintitle: %s",
+          w ? w->title : "(no window)");
+    CHECK(w && w->icon_title && strcmp(w->icon_title, "icon") == 0,
+          "icontitle");
     iconsize(85, 67);
-    winopen("icon sized");
-    CHECK(c->cur->icon_w == 85 && c->cur->icon_h == 67, "iconsize");
+    w = managed(winopen("icon sized"));
+    CHECK(w && w->icon_w == 85 && w->icon_h == 67, "iconsize");
     CHECK(getwscrn() == 0, "getwscrn");
     CHECK(getmonitor() == HZ60, "getmonitor default %ld", getmonitor());
     setmonitor(NTSC);
@@ -271,8 +290,22 @@ static void test_cursor(void)
     CHECK(on, "curson");
     curstype(C32X1);
     defcursor(4, big);
-    CHECK(igl_context()->cursors.glyphs[1].bits[2] == 3 &&
-          igl_context()->cursors.glyphs[1].type == C32X1, "32x32 glyph");
+    {
+        /* Drawn with its origin (the lower-left corner, curorigin(3G))
+         * at (0, 0), a 32x32 one-plane glyph is two shorts a row, bottom
+         * row first, the high bit leftmost (defcursor(3G)): shorts 1, 2
+         * light (15, 0) and (30, 0); short 3 lights (14, 1), (15, 1).
+         * Read as a 16x16 glyph it would light other pixels. */
+        uint32_t px[32 * 32] = { 0 };
+        long lit = 0;
+        RGBcursor(4, 255, 255, 255, 0xff, 0xff, 0xff);
+        igl_cursor_draw(igl_context(), px, 32, 32, 0, 0);
+        for (int i = 0; i < 32 * 32; i++)
+            lit += px[i] != 0;
+        CHECK(lit == 4 && px[15] && px[30] && px[32 + 14] && px[32 + 15],
+              "32x32 glyph: %ld pixels lit", lit);
+        setcursor(3, 5, 7);         /* as it was */
+    }
     curstype(C16X1);
     warn_mark = irisgl_warning_count();
     defcursor(0, arrow);                /* the arrow cannot be redefined */
@@ -351,11 +384,12 @@ static void test_menus_without_script(void)
 {
     struct igl_context *c = igl_context();
     long m, n;
+    const struct igl_pup *q;
     struct igl_pup *p;
     warn_mark = irisgl_warning_count();
     m = defpup("title %t %F|one|two %x7|three %l|four %q|five %x|six %n",
                times_ten);
-    p = &c->menus.pups[m - 1];
+    p = igl_menu_find(c, m);
     CHECK(WARNED() == 2, "%ld warnings for two bad items (%s)", WARNED(),
           last_warning);
     CHECK(strstr(last_warning, "five") != NULL, "warning names the item: %s",
@@ -374,8 +408,9 @@ static void test_menus_without_script(void)
     n = newpup();
     addtopup(n, "a|b %x20");
     addtopup(n, "c");
-    CHECK(n != m && c->menus.pups[n - 1].nitems == 3 &&
-          c->menus.pups[n - 1].items[2].value == 3, "addtopup appends");
+    q = igl_menu_find(c, n);
+    CHECK(n != m && q && q->nitems == 3 && q->items[2].value == 3,
+          "addtopup appends");
     warn_mark = irisgl_warning_count();
     setpup(n, 4, PUP_GREY);
     setpup(77, 1, PUP_GREY);

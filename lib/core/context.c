@@ -12,6 +12,7 @@
 
 #include "color.h"
 #include "output.h"
+#include "window.h"
 
 static struct igl_context *the_context;
 
@@ -30,8 +31,7 @@ static void shut_down(void)
  * frame numbers count from the pacing clock's start. */
 static void start_up(struct igl_context *c)
 {
-    c->next_gid = 1;
-    c->monitor = HZ60;
+    igl_windows_init(&c->wm);
     igl_color_map_init(c);
     igl_cursor_init(&c->cursors);
     igl_pace_init(c);

@@ -5,7 +5,8 @@
  *
  * Global to the process: the windows, the lighting definitions (lmdef
  * tables), the colour map, the display-list objects, the event queue and
- * the warning bookkeeping.  Per window: the framebuffer and the whole
+ * the warning bookkeeping, each stage's in a type its own header
+ * declares.  Per window: the framebuffer and the whole
  * drawing state, as IRIS GL keeps a graphics state per window.
  */
 #ifndef IGL_CONTEXT_H
@@ -19,6 +20,7 @@
 #include "input.h"
 #include "irisgl.h"
 #include "menu.h"
+#include "output.h"
 #include "raster.h"
 #include "warn.h"
 #include "window.h"
@@ -343,15 +345,6 @@ struct igl_window {
     struct igl_shown *shown;    /* its desktop window (display_sdl.c) */
 };
 
-/* Size constraints for the next winopen (minsize, maxsize, keepaspect,
- * stepunit, fudge); 0 means not given. */
-struct igl_constraints {
-    long min[2], max[2];        /* x, y */
-    long aspect[2];
-    long step[2];
-    long fudge[2];
-};
-
 /* ---- raster fonts (font.c) ------------------------------------------- */
 
 /* One character of a font: where its bitmap starts in the font's raster
@@ -402,22 +395,23 @@ struct igl_nurbs;
 
 /* ---- the context --------------------------------------------------- */
 
-struct igl_event {
-    Device dev;
-    short val;
-};
-
 struct igl_context {
-    /* window constraints for the next winopen */
-    long pref_x1, pref_x2, pref_y1, pref_y2;
-    long pref_w, pref_h;
-    int have_prefposition, have_prefsize;
-
-    struct igl_window **windows;
-    long nwindows;
-    size_t windows_cap;
-    long next_gid;
+    /* ---- the core-window stages: the current window (everything uses
+     * it), the window manager (window.h), input and its queue, cursors,
+     * the event script, pacing (input.h), menus (menu.h), output and
+     * the live display (output.h), the textport (window.h), the
+     * warnings (warn.h) ---- */
     struct igl_window *cur;
+    struct igl_windows wm;
+    struct igl_input input;
+    struct igl_cursors cursors;
+    struct igl_menus menus;
+    struct igl_script script;
+    struct igl_pace pace;
+    struct igl_output output;
+    struct igl_textport textport;
+    struct igl_warnings warn;
+    /* ---- end of the core-window stages ---- */
 
     struct igl_deftable materials, lights, lmodels;
     struct igl_font *fonts;             /* defined fonts; font 0 first */
@@ -451,36 +445,6 @@ struct igl_context {
     int replay_depth;
     int replay_abandoned;               /* unwinding a runaway callobj */
 
-    unsigned char *queued;              /* one flag per Device value */
-    struct igl_event *events;
-    long nevents;
-    size_t events_cap;
-
-    /* window manager, input, cursors, menus, the event script, frame
-     * pacing (window.c, input.c, cursor.c, menu.c, events.c, pace.c) */
-    struct igl_constraints constraints;
-    long pref_icon_w, pref_icon_h;
-    int next_noport, next_background;
-    long stack_top, stack_bottom;
-    long monitor;
-    struct igl_input input;
-    struct igl_cursors cursors;
-    struct igl_menus menus;
-    struct igl_script script;
-    struct igl_pace pace;
-    int display_state;                  /* display_sdl.c */
-
-    char *output_path;                  /* IRISGL_OUTPUT or irisgl_set_output */
-    int output_set_by_call;
-    long frame_limit;                   /* IRISGL_FRAMES, 0 = none */
-    long frames_unwritten;              /* drawn with nowhere to go */
-    long frames_saved;                  /* written by any means */
-    int output_notice_off;              /* IRISGL_QUIET, or already warned */
-    const char *closing_by;             /* gexit while it closes windows */
-    long frames_ok, frames_failed;      /* headless frame writes */
-
-    struct igl_warnings warn;           /* warn.h */
-
     /* picking, selection and feedback (select.c); NULL when rendering */
     struct igl_select *select;
     struct igl_names {                  /* loadname, pushname, popname */
@@ -505,14 +469,7 @@ struct igl_context {
     struct igl_bands *bands;
     int bands_failed;
 
-    /* ---- the textport (textport.c), hit codes (select.c) ---------- */
-    struct igl_textport {
-        int set;                        /* 0: textinit's defaults apply */
-        int shown;                      /* tpon / tpoff */
-        Screencoord rect[4];            /* left, right, bottom, top */
-        Colorindex text, page;          /* textcolor, pagecolor */
-        Colorindex text_mask, page_mask;
-    } textport;
+    /* ---- hit codes (select.c) ---------- */
     long hitcode;                       /* gethitcode's clipping bits */
     /* the 4D's pixel-transfer operations (pixel_xfer.c); NULL until set */
     struct igl_xfer *xfer;

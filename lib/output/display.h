@@ -50,7 +50,7 @@ enum igl_display_state { IGL_DISPLAY_UNKNOWN, IGL_DISPLAY_ON,
  * feeds the input stage. */
 static inline int igl_display_active(const struct igl_context *c)
 {
-    return c->display_state == IGL_DISPLAY_ON;
+    return c->output.display_state == IGL_DISPLAY_ON;
 }
 
 #endif

@@ -123,8 +123,8 @@ static void lose_display(struct igl_context *c, const char *what)
 {
     igl_warn(c, "IRISGL_DISPLAY", "%s: %s; continuing headless", what,
              SDL_GetError());
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *w = c->wm.windows[i];
         if (w->shown) {
             if (w->shown->win)
                 SDL_DestroyWindow(w->shown->win);
@@ -134,7 +134,7 @@ static void lose_display(struct igl_context *c, const char *what)
             w->shown = NULL;
         }
     }
-    c->display_state = IGL_DISPLAY_OFF;
+    c->output.display_state = IGL_DISPLAY_OFF;
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
 }
 
@@ -144,8 +144,8 @@ static void desktop_gone(struct igl_context *c)
 {
     igl_warn(c, "IRISGL_DISPLAY", "the desktop went away; continuing "
              "headless");
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *w = c->wm.windows[i];
         if (w->shown) {
             free(w->shown->rgba);
             free(w->shown->composed);
@@ -153,7 +153,7 @@ static void desktop_gone(struct igl_context *c)
             w->shown = NULL;
         }
     }
-    c->display_state = IGL_DISPLAY_OFF;
+    c->output.display_state = IGL_DISPLAY_OFF;
 }
 
 /* Xlib ends the process when the X server goes away: its I/O error
@@ -212,8 +212,8 @@ static const char *desktop_driver(void)
 static int display_on(struct igl_context *c)
 {
     const char *driver;
-    if (c->display_state == IGL_DISPLAY_UNKNOWN) {
-        c->display_state = IGL_DISPLAY_OFF;
+    if (c->output.display_state == IGL_DISPLAY_UNKNOWN) {
+        c->output.display_state = IGL_DISPLAY_OFF;
         if (!wanted(c))
             return 0;
         if (!(driver = desktop_driver())) {
@@ -234,9 +234,9 @@ static int display_on(struct igl_context *c)
 #ifdef IGL_HAVE_X11
         XSetIOErrorHandler(x_connection_lost);
 #endif
-        c->display_state = IGL_DISPLAY_ON;
+        c->output.display_state = IGL_DISPLAY_ON;
     }
-    return c->display_state == IGL_DISPLAY_ON;
+    return c->output.display_state == IGL_DISPLAY_ON;
 }
 
 /* The desktop's y runs down from the top of the IRIS screen. */
@@ -386,9 +386,9 @@ static void show_shown(struct igl_context *c, struct igl_window *w,
 
 static struct igl_window *window_of(struct igl_context *c, Uint32 id)
 {
-    for (long i = 0; i < c->nwindows; i++)
-        if (c->windows[i]->shown && c->windows[i]->shown->id == id)
-            return c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++)
+        if (c->wm.windows[i]->shown && c->wm.windows[i]->shown->id == id)
+            return c->wm.windows[i];
     return NULL;
 }
 
@@ -537,16 +537,16 @@ static void poll_desktop(struct igl_context *c, struct igl_window *unused,
         handle(c, &e);
         n++;
     }
-    while (c->display_state == IGL_DISPLAY_ON && SDL_PollEvent(&e)) {
+    while (c->output.display_state == IGL_DISPLAY_ON && SDL_PollEvent(&e)) {
         handle(c, &e);
         n++;
     }
     /* The cursor follows the pointer, and shows its changes, between
      * frames. */
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_shown *s = c->windows[i]->shown;
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_shown *s = c->wm.windows[i]->shown;
         if (s && (s->stale || (s->pointer_in && cursor_changed(c, s))))
-            show_shown(c, c->windows[i], NULL);
+            show_shown(c, c->wm.windows[i], NULL);
     }
     *io = n;
 }
@@ -554,7 +554,7 @@ static void poll_desktop(struct igl_context *c, struct igl_window *unused,
 int igl_display_poll(struct igl_context *c, int wait_ms)
 {
     int io = wait_ms;
-    if (c->display_state != IGL_DISPLAY_ON ||
+    if (c->output.display_state != IGL_DISPLAY_ON ||
         guarded(c, poll_desktop, NULL, &io) < 0)
         return 0;
     return io;
@@ -575,7 +575,7 @@ long igl_display_menu(struct igl_context *c, long pup, long **path)
     int x, y, was_down, io;
     long n = 0;
     *path = NULL;
-    if (c->display_state != IGL_DISPLAY_ON || !w || !w->shown)
+    if (c->output.display_state != IGL_DISPLAY_ON || !w || !w->shown)
         return -1;
     pointer_in_window(c, w, &x, &y);
     if (!igl_popup_open(c, &menu, pup, x, y, w->fb.width, w->fb.height))
@@ -587,7 +587,7 @@ long igl_display_menu(struct igl_context *c, long pup, long **path)
      * release of the button that brought it up (or, when the button was
      * already up, of the next press). */
     was_down = SDL_GetMouseState(NULL, NULL) != 0;
-    while (c->display_state == IGL_DISPLAY_ON && w->shown) {
+    while (c->output.display_state == IGL_DISPLAY_ON && w->shown) {
         Uint32 buttons;
         io = 20;
         if (guarded(c, poll_desktop, NULL, &io) < 0 || !w->shown)

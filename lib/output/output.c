@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "context.h"
 #include "frame.h"
 #include "image.h"
 #include "planes.h"
@@ -30,13 +31,13 @@
  * (already warned about). */
 static void notice_unwritten(struct igl_context *c)
 {
-    if (c->frames_unwritten == 0 || c->frames_saved > 0 ||
-        c->output_notice_off || c->output_set_by_call)
+    if (c->output.frames_unwritten == 0 || c->output.frames_saved > 0 ||
+        c->output.notice_off || c->output.set_by_call)
         return;
     igl_warn(c, "exit", "%ld frame%s drawn but not written: IRISGL_OUTPUT "
              "is not set (e.g. IRISGL_OUTPUT=frame%%04d.png or .exr writes "
              "them; IRISGL_QUIET=1 silences this notice)",
-             c->frames_unwritten, c->frames_unwritten == 1 ? "" : "s");
+             c->output.frames_unwritten, c->output.frames_unwritten == 1 ? "" : "s");
 }
 
 /* At exit: the last frames, then, if the program asked for output and
@@ -46,20 +47,20 @@ static void notice_unwritten(struct igl_context *c)
 void igl_output_at_exit(struct igl_context *c)
 {
     int owns_a_window = 0;
-    for (long i = 0; i < c->nwindows; i++) {
-        igl_output_flush(c, c->windows[i], "exit");
-        owns_a_window |= c->windows[i]->opened_by == (long)getpid();
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        igl_output_flush(c, c->wm.windows[i], "exit");
+        owns_a_window |= c->wm.windows[i]->opened_by == (long)getpid();
     }
     /* A forked child that opened no window of its own has no frames and
      * no exit status of the library's to report: the counts it inherited
      * are its parent's. */
-    if (c->nwindows > 0 && !owns_a_window)
+    if (c->wm.nwindows > 0 && !owns_a_window)
         return;
     notice_unwritten(c);
-    if (c->output_path && c->frames_failed > 0 && c->frames_ok == 0) {
+    if (c->output.path && c->output.frames_failed > 0 && c->output.frames_ok == 0) {
         char msg[96];
         snprintf(msg, sizeof msg, "no frame could be written (%ld failed); "
-                 "exit status 1", c->frames_failed);
+                 "exit status 1", c->output.frames_failed);
         igl_warn_text(c, "exit", msg);
         fflush(NULL);
         _exit(1);
@@ -81,10 +82,10 @@ static void set_output_from_env(struct igl_context *c, const char *path)
         igl_warn(c, "IRISGL_OUTPUT", "'%s' must end in .png or .exr; no "
                  "frames will be written", path);
     } else {
-        c->output_path = igl_strdup(path);
+        c->output.path = igl_strdup(path);
         return;
     }
-    c->output_notice_off = 1;
+    c->output.notice_off = 1;
 }
 
 void igl_output_init(struct igl_context *c)
@@ -95,9 +96,9 @@ void igl_output_init(struct igl_context *c)
     if (path && *path)
         set_output_from_env(c, path);
     if (igl_env_long(c, "IRISGL_FRAMES", 1, LONG_MAX, &n) > 0)
-        c->frame_limit = n;
+        c->output.frame_limit = n;
     if (igl_env_long(c, "IRISGL_QUIET", 0, 1, &n) > 0 && n)
-        c->output_notice_off = 1;
+        c->output.notice_off = 1;
 }
 
 int igl_output_path(char *out, size_t size, const char *pattern, long frame,
@@ -219,7 +220,7 @@ int igl_output_write_temp(struct igl_context *c, struct igl_window *w,
         igl_warn_text(c, call, err);
         return -1;
     }
-    c->frames_saved++;
+    c->output.frames_saved++;
     return 0;
 }
 
@@ -235,37 +236,37 @@ static void write_numbered(struct igl_context *c, struct igl_window *w,
     /* Room for the pattern, one conversion of width < 64 and the window
      * suffix: the path is never too long for its buffer, whatever the
      * pattern's length, so -1 below only means a malformed pattern. */
-    size_t size = strlen(c->output_path ? c->output_path : "") + 128;
+    size_t size = strlen(c->output.path ? c->output.path : "") + 128;
     char *path;
-    long first = c->nwindows > 0 ? c->windows[0]->gid : w->gid;
+    long first = c->wm.nwindows > 0 ? c->wm.windows[0]->gid : w->gid;
     /* Only the process that opened the window writes its frames: a
      * forked child (which inherited the window, drawn or not) would
      * otherwise overwrite the parent's numbered files with its own
      * picture, at its swapbuffers or at its exit. */
     if (w->opened_by != (long)getpid())
         return;
-    if (!c->output_path) {
-        c->frames_unwritten++;
+    if (!c->output.path) {
+        c->output.frames_unwritten++;
         return;
     }
     if (!(path = malloc(size))) {
         igl_warn(c, call, "out of memory for the output path");
-        c->frames_failed++;
+        c->output.frames_failed++;
         return;
     }
-    if (igl_output_path(path, size, c->output_path, w->frames_written,
+    if (igl_output_path(path, size, c->output.path, w->frames_written,
                         w->gid, first) < 0) {
         igl_warn(c, call, "output path '%s' is malformed (only one %%d-style "
-                 "conversion is allowed)", c->output_path);
-        c->frames_failed++;
+                 "conversion is allowed)", c->output.path);
+        c->output.frames_failed++;
         free(path);
         return;
     }
     if (igl_output_write(c, w, path, call) == 0) {
         w->frames_written++;
-        c->frames_ok++;
+        c->output.frames_ok++;
     } else {
-        c->frames_failed++;
+        c->output.frames_failed++;
     }
     free(path);
     w->dirty = 0;

@@ -7,7 +7,23 @@
 #ifndef IGL_OUTPUT_H
 #define IGL_OUTPUT_H
 
-#include "context.h"
+#include <stddef.h>
+
+struct igl_context;
+struct igl_window;
+
+/* Where frames go and how many went: the output stage's state, and the
+ * live display's (display.h's enum igl_display_state). */
+struct igl_output {
+    char *path;                 /* IRISGL_OUTPUT or irisgl_set_output */
+    int set_by_call;
+    long frame_limit;           /* IRISGL_FRAMES, 0 = none */
+    long frames_unwritten;      /* drawn with nowhere to go */
+    long frames_saved;          /* written by any means */
+    int notice_off;             /* IRISGL_QUIET, or already warned */
+    long frames_ok, frames_failed;      /* headless frame writes */
+    int display_state;          /* display_sdl.c */
+};
 
 /* Reads IRISGL_OUTPUT, IRISGL_FRAMES and IRISGL_QUIET. */
 void igl_output_init(struct igl_context *c);

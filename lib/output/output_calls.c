@@ -42,9 +42,9 @@ int irisgl_save_frame_temp(const char *path, char **tmp)
 void irisgl_set_output(const char *path)
 {
     struct igl_context *c = igl_context();
-    free(c->output_path);
-    c->output_path = path && *path ? igl_strdup(path) : NULL;
-    c->output_set_by_call = 1;
+    free(c->output.path);
+    c->output.path = path && *path ? igl_strdup(path) : NULL;
+    c->output.set_by_call = 1;
 }
 
 /* Headless (or before the desktop was found) no window has a desktop

@@ -42,8 +42,8 @@ static void signal_frame(int sig)
     if (c->pace.writing)
         return;
     c->pace.writing = 1;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *w = c->wm.windows[i];
         if (!w->config.doublebuffer && w->dirty && !w->noport &&
             w->frames_written == 0)
             igl_output_flush(c, w, "signal");
@@ -78,7 +78,7 @@ static void frame_done(struct igl_context *c)
 {
     c->pace.frames++;
     igl_input_frame_ticks(c);
-    if ((c->frame_limit > 0 && c->pace.frames >= c->frame_limit) ||
+    if ((c->output.frame_limit > 0 && c->pace.frames >= c->output.frame_limit) ||
         out_of_time(c))
         exit(0);
     igl_display_poll(c, 0);
@@ -104,8 +104,8 @@ void igl_pace_boundary(struct igl_context *c, struct igl_window *w,
                        const char *call)
 {
     int any = 0;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *win = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *win = c->wm.windows[i];
         if ((w && win != w) || !ends_frame(win))
             continue;
         c->pace.writing = 1;

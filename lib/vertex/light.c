@@ -292,9 +292,9 @@ void igl_light_state_init(struct igl_lighting *l)
 /* Marks every window's lighting setup stale (definitions changed). */
 static void invalidate_setups(struct igl_context *c)
 {
-    for (long i = 0; i < c->nwindows; i++) {
-        c->windows[i]->st.light.front_setup.valid = 0;
-        c->windows[i]->st.light.back_setup.valid = 0;
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        c->wm.windows[i]->st.light.front_setup.valid = 0;
+        c->wm.windows[i]->st.light.back_setup.valid = 0;
     }
 }
 
@@ -327,14 +327,14 @@ static void place_light(struct igl_state *st, int slot,
 static void refresh_bound(struct igl_context *c, long deftype, long index,
                           const void *def)
 {
-    for (long w = 0; w < c->nwindows; w++) {
-        struct igl_state *st = &c->windows[w]->st;
+    for (long w = 0; w < c->wm.nwindows; w++) {
+        struct igl_state *st = &c->wm.windows[w]->st;
         if (deftype == DEFMATERIAL) {
             if (st->light.material == index)
                 st->light.front = *(const struct igl_material *)def;
             if (st->light.backmaterial == index)
                 st->light.back = *(const struct igl_material *)def;
-        } else if (deftype == DEFLIGHT && c->windows[w] == c->cur) {
+        } else if (deftype == DEFLIGHT && c->wm.windows[w] == c->cur) {
             for (int s = 0; s < MAXLIGHTS; s++)
                 if (st->light.light[s] == index)
                     place_light(st, s, def);

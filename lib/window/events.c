@@ -6,7 +6,7 @@
  * Owns reading the script (docs/events.md) and delivering its events
  * when their frame or time comes: keys, buttons, pointer and valuator
  * moves, REDRAW, INPUTCHANGE, WINQUIT, raw queue entries, and the menu
- * choices dopup takes.  Delivery goes through input.c, so a scripted
+ * choices dopup takes.  Delivery goes through queue.c, so a scripted
  * event behaves as a real one: device state always changes, and only
  * queued devices put entries in the queue.
  */

@@ -22,9 +22,9 @@
 
 static int queue_flags(struct igl_context *c)
 {
-    if (!c->queued)
-        c->queued = calloc(65536, 1);
-    return c->queued != NULL;
+    if (!c->input.queued)
+        c->input.queued = calloc(65536, 1);
+    return c->input.queued != NULL;
 }
 
 /* ---- timers ---------------------------------------------------------- */
@@ -55,25 +55,25 @@ void qdevice(Device dev)
     struct igl_context *c = igl_context();
     if (!queue_flags(c))
         return;
-    if (ISTIMER(dev) && !c->queued[dev]) {
+    if (ISTIMER(dev) && !c->input.queued[dev]) {
         /* Its ticks count from now. */
         igl_input_clock(c);
         c->input.timer_ticks[dev - TIMER0] = 0;
     }
-    c->queued[dev] = 1;
+    c->input.queued[dev] = 1;
 }
 
 void unqdevice(Device dev)
 {
     struct igl_context *c = igl_context();
     if (queue_flags(c))
-        c->queued[dev] = 0;
+        c->input.queued[dev] = 0;
 }
 
 Boolean isqueued(Device dev)
 {
     struct igl_context *c = igl_context();
-    return c->queued ? c->queued[dev] : 0;
+    return c->input.queued ? c->input.queued[dev] : 0;
 }
 
 void qenter(Device dev, short val)
@@ -96,24 +96,24 @@ static struct igl_context *polled(void)
 long qtest(void)
 {
     struct igl_context *c = polled();
-    return c->nevents ? c->events[0].dev : 0;
+    return c->input.nevents ? c->input.events[0].dev : 0;
 }
 
 void qreset(void)
 {
     struct igl_context *c = igl_context();
-    c->nevents = 0;
+    c->input.nevents = 0;
     igl_input_queue_changed(c);
 }
 
 static Device pop_event(struct igl_context *c, short *data)
 {
-    Device dev = c->events[0].dev;
+    Device dev = c->input.events[0].dev;
     if (data)
-        *data = c->events[0].val;
-    memmove(c->events, c->events + 1,
-            (size_t)(c->nevents - 1) * sizeof *c->events);
-    c->nevents--;
+        *data = c->input.events[0].val;
+    memmove(c->input.events, c->input.events + 1,
+            (size_t)(c->input.nevents - 1) * sizeof *c->input.events);
+    c->input.nevents--;
     igl_input_queue_changed(c);
     return dev;
 }
@@ -128,11 +128,11 @@ static void wait_for_event(struct igl_context *c, const char *call)
     igl_input_clock(c);
     igl_events_pump(c, 0);
     igl_pace_poll(c);
-    if (c->nevents > 0)
+    if (c->input.nevents > 0)
         return;
     /* The program now waits with its picture on the screen: a frame. */
     igl_pace_boundary(c, NULL, call);
-    while (c->nevents == 0) {
+    while (c->input.nevents == 0) {
         if (wait_for_timer(c) || igl_events_pump(c, 1) > 0)
             continue;
         if (!igl_display_active(c))
@@ -141,7 +141,7 @@ static void wait_for_event(struct igl_context *c, const char *call)
         igl_display_poll(c, igl_input_ticks_to_timer(c) ? 16 : 100);
         igl_input_clock(c);
     }
-    if (c->nevents == 0) {
+    if (c->input.nevents == 0) {
         igl_warn(c, call, "the event queue is empty and no input arrives "
                  "headless; exiting");
         exit(0);
@@ -167,7 +167,7 @@ long blkqread(short data[], short n)
     /* blkqread(3G): blocks like qread, then takes what is waiting, up to
      * n/2 entries of device and value. */
     wait_for_event(c, "blkqread");
-    while (c->nevents > 0 && got < n / 2) {
+    while (c->input.nevents > 0 && got < n / 2) {
         short val;
         data[2 * got] = (short)pop_event(c, &val);
         data[2 * got + 1] = val;

@@ -32,7 +32,16 @@ struct igl_tie {
     Device button, v1, v2;
 };
 
+struct igl_event {
+    Device dev;
+    short val;
+};
+
 struct igl_input {
+    unsigned char *queued;      /* one flag per Device value: qdevice */
+    struct igl_event *events;   /* the queue, oldest first */
+    long nevents;
+    size_t events_cap;
     unsigned char *buttons;     /* one bit per Device: pressed */
     struct igl_valuator *valuators;
     long nvaluators;

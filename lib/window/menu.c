@@ -62,11 +62,10 @@ static long take_long(struct item_args *a)
 static struct igl_pup *pup_for(struct igl_context *c, long id,
                                const char *call)
 {
-    if (id < 1 || id > c->menus.npups || !c->menus.pups[id - 1].in_use) {
+    struct igl_pup *p = igl_menu_find(c, id);
+    if (!p)
         igl_warn(c, call, "no menu %ld (ignored)", id);
-        return NULL;
-    }
-    return &c->menus.pups[id - 1];
+    return p;
 }
 
 long newpup(void)
@@ -217,9 +216,10 @@ static void add_items(struct igl_context *c, const char *call, long id,
     for (const char *s = str;;) {
         const char *bar = strchr(s, '|');
         size_t n = bar ? (size_t)(bar - s) : strlen(s);
-        if (id < 1 || id > c->menus.npups || !c->menus.pups[id - 1].in_use)
+        struct igl_pup *p = igl_menu_find(c, id);
+        if (!p)
             return;
-        add_item(c, call, &c->menus.pups[id - 1], s, n, ap);
+        add_item(c, call, p, s, n, ap);
         if (!bar)
             break;
         s = bar + 1;

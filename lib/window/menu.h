@@ -63,6 +63,11 @@ struct igl_popup {
 
 struct igl_context;
 
+/* Menu id, or NULL when there is none by that id (never made, or freed
+ * by freepup): the one lookup of menu.c's calls, the shown menus' and
+ * the tests'. */
+struct igl_pup *igl_menu_find(struct igl_context *c, long id);
+
 /* Opens menu pup with the pointer (px, py) in the middle of its top row,
  * inside a win_w x win_h window; 0 when it has nothing to show. */
 int igl_popup_open(struct igl_context *c, struct igl_popup *p, long pup,

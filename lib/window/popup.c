@@ -28,6 +28,13 @@
  * arrow) of an item's label. */
 enum { MARGIN = 16 };
 
+struct igl_pup *igl_menu_find(struct igl_context *c, long id)
+{
+    if (id < 1 || id > c->menus.npups || !c->menus.pups[id - 1].in_use)
+        return NULL;
+    return &c->menus.pups[id - 1];
+}
+
 /* Rows in menu p: its title, then its items. */
 static long rows_of(const struct igl_pup *p)
 {
@@ -81,11 +88,8 @@ static int open_level(struct igl_context *c, struct igl_popup *p, long id,
     const struct igl_pup *m;
     struct igl_popup_level *l;
     int width = 0;
-    if (id < 1 || id > c->menus.npups || !c->menus.pups[id - 1].in_use ||
-        !f)
-        return 0;
-    m = &c->menus.pups[id - 1];
-    if (rows_of(m) == 0)
+    m = igl_menu_find(c, id);
+    if (!m || !f || rows_of(m) == 0)
         return 0;
     l = igl_grow(p->levels, &p->levels_cap, (size_t)p->nlevels + 1,
                  sizeof *l);
@@ -141,10 +145,7 @@ static long row_at(const struct igl_popup_level *l, int y)
 static const struct igl_pup *menu_of(struct igl_context *c,
                                      const struct igl_popup_level *l)
 {
-    if (l->menu < 1 || l->menu > c->menus.npups ||
-        !c->menus.pups[l->menu - 1].in_use)
-        return NULL;
-    return &c->menus.pups[l->menu - 1];
+    return igl_menu_find(c, l->menu);
 }
 
 int igl_popup_track(struct igl_context *c, struct igl_popup *p, int x, int y)

@@ -25,10 +25,10 @@ void igl_input_queue_changed(struct igl_context *c)
     char byte = 0;
     if (!in->qfd_open)
         return;
-    if (c->nevents > 0 && !in->qfd_readable) {
+    if (c->input.nevents > 0 && !in->qfd_readable) {
         if (write(in->qfd[1], &byte, 1) == 1)
             in->qfd_readable = 1;
-    } else if (c->nevents == 0 && in->qfd_readable) {
+    } else if (c->input.nevents == 0 && in->qfd_readable) {
         if (read(in->qfd[0], &byte, 1) == 1)
             in->qfd_readable = 0;
     }
@@ -36,28 +36,28 @@ void igl_input_queue_changed(struct igl_context *c)
 
 void igl_input_enqueue(struct igl_context *c, Device dev, short val)
 {
-    void *grown = igl_grow(c->events, &c->events_cap, (size_t)c->nevents + 1,
-                           sizeof *c->events);
+    void *grown = igl_grow(c->input.events, &c->input.events_cap, (size_t)c->input.nevents + 1,
+                           sizeof *c->input.events);
     if (!grown) {
         igl_warn(c, "qenter", "out of memory; event dropped");
         return;
     }
-    c->events = grown;
-    c->events[c->nevents].dev = dev;
-    c->events[c->nevents].val = val;
-    c->nevents++;
+    c->input.events = grown;
+    c->input.events[c->input.nevents].dev = dev;
+    c->input.events[c->input.nevents].val = val;
+    c->input.nevents++;
     igl_input_queue_changed(c);
 }
 
 void igl_input_event(struct igl_context *c, Device dev, short val)
 {
-    if (c->queued && c->queued[dev])
+    if (c->input.queued && c->input.queued[dev])
         igl_input_enqueue(c, dev, val);
 }
 
 static int timer_queued(const struct igl_context *c, int k)
 {
-    return c->queued && c->queued[TIMER0 + k];
+    return c->input.queued && c->input.queued[TIMER0 + k];
 }
 
 static long timer_period(const struct igl_input *in, int k)
@@ -182,7 +182,7 @@ void igl_input_valuator(struct igl_context *c, Device dev, long value)
     if (moved < 0)
         moved = -moved;
     /* noise(3G): a valuator must move at least delta to be queued. */
-    if (c->queued && c->queued[dev] && moved > 0 && moved >= v->noise) {
+    if (c->input.queued && c->input.queued[dev] && moved > 0 && moved >= v->noise) {
         igl_input_enqueue(c, dev, (short)value);
         v->last_queued = value;
     }
@@ -212,7 +212,7 @@ void igl_input_button(struct igl_context *c, Device dev, int down)
         c->input.buttons[dev >> 3] |= bit;
     else
         c->input.buttons[dev >> 3] &= (unsigned char)~bit;
-    if (!(c->queued && c->queued[dev]))
+    if (!(c->input.queued && c->input.queued[dev]))
         return;
     igl_input_enqueue(c, dev, (short)(down != 0));
     /* tie(3G): the button's entry, then v1's, then v2's. */
@@ -262,9 +262,9 @@ Device igl_input_key_for_char(int ch)
 
 int igl_input_winquit(struct igl_context *c, long gid)
 {
-    if (!c->queued || !(c->queued[WINQUIT] || c->queued[WINSHUT]))
+    if (!c->input.queued || !(c->input.queued[WINQUIT] || c->input.queued[WINSHUT]))
         return 0;
-    igl_input_event(c, c->queued[WINQUIT] ? WINQUIT : WINSHUT, (short)gid);
+    igl_input_event(c, c->input.queued[WINQUIT] ? WINQUIT : WINSHUT, (short)gid);
     return 1;
 }
 

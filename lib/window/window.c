@@ -1,15 +1,15 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * window.c - windows, display configuration, device inquiries and the
- * event queue, headless.
+ * window.c - the window manager's entry points: opening, closing and
+ * choosing windows (winopen, swinopen, winclose, winset, ginit, gbegin,
+ * greset, gexit), where they are and how they stack, their titles, the
+ * size constraints for the next one, the monitor.
  *
  * A window is a framebuffer plus a graphics state.  Without a size from
  * prefsize or prefposition it is the IRIS-4D/70G's whole 1280x1024
- * screen.  Like IRIS GL, a new window is in colour-map, single-buffer
- * mode until RGBmode/doublebuffer and gconfig say otherwise.  The window
- * manager's calls keep their state here too: origin, size constraints,
- * stacking, titles, subwindows, full-screen mode; the event queue is
- * input.c's.
+ * screen.  The list of windows that other stages look up is winlist.c's
+ * (window.h); the display configuration (RGBmode, gconfig, swapbuffers,
+ * gflush) is config.c's; the event queue is queue.c's.
  */
 #include <limits.h>
 #include <stdio.h>
@@ -90,26 +90,26 @@ static int window_size(struct igl_context *c, const char *call, int *w,
 {
     long width = IGL_SCREEN_WIDTH, height = IGL_SCREEN_HEIGHT;
     *x = *y = 0;
-    if (c->next_noport) {
+    if (c->wm.next_noport) {
         width = height = 1;
-    } else if (c->next_background) {
+    } else if (c->wm.next_background) {
         /* imakebackground: the whole screen, behind everything */
-    } else if (c->have_prefposition) {
-        long x1 = c->pref_x1, x2 = c->pref_x2, y1 = c->pref_y1, y2 = c->pref_y2;
+    } else if (c->wm.have_prefposition) {
+        long x1 = c->wm.pref_x1, x2 = c->wm.pref_x2, y1 = c->wm.pref_y1, y2 = c->wm.pref_y2;
         width = pixels_between(x1, x2);
         height = pixels_between(y1, y2);
         *x = clamp_to_int(x1 < x2 ? x1 : x2);
         *y = clamp_to_int(y1 < y2 ? y1 : y2);
-    } else if (c->have_prefsize) {
-        width = c->pref_w;
-        height = c->pref_h;
+    } else if (c->wm.have_prefsize) {
+        width = c->wm.pref_w;
+        height = c->wm.pref_h;
     } else {
-        constrained_size(&c->constraints, &width, &height);
+        constrained_size(&c->wm.constraints, &width, &height);
     }
     if (check_size(c, call, width, height) < 0)
         return -1;
     /* Said before anything is drawn, not at the first frame's write. */
-    if (c->output_path && width * height > IRISGL_IMAGE_MAX_PIXELS)
+    if (c->output.path && width * height > IRISGL_IMAGE_MAX_PIXELS)
         igl_warn(c, call, "a %ldx%ld window's frames are larger than an "
                  "image can be (at most %ld pixels); they will not be "
                  "written", width, height, (long)IRISGL_IMAGE_MAX_PIXELS);
@@ -125,10 +125,10 @@ static struct igl_window *open_window(struct igl_context *c, const char *call,
     int width, height, x, y;
     if (window_size(c, call, &width, &height, &x, &y) < 0)
         return NULL;
-    void *windows = igl_grow(c->windows, &c->windows_cap,
-                             (size_t)c->nwindows + 1, sizeof *c->windows);
+    void *windows = igl_grow(c->wm.windows, &c->wm.windows_cap,
+                             (size_t)c->wm.nwindows + 1, sizeof *c->wm.windows);
     if (windows)
-        c->windows = windows;
+        c->wm.windows = windows;
     if (!windows || !(w = calloc(1, sizeof *w))) {
         igl_warn(c, call, "out of memory");
         return NULL;
@@ -140,28 +140,28 @@ static struct igl_window *open_window(struct igl_context *c, const char *call,
         return NULL;
     }
     w->opened_by = (long)getpid();
-    w->gid = c->next_gid++;
+    w->gid = c->wm.next_gid++;
     w->title = igl_strdup(name ? name : "");
     w->x = x;
     w->y = y;
     w->parent = parent;
-    w->noport = c->next_noport;
-    w->background = c->next_background;
-    w->icon_w = c->pref_icon_w;
-    w->icon_h = c->pref_icon_h;
-    w->stack = w->background ? --c->stack_bottom : ++c->stack_top;
+    w->noport = c->wm.next_noport;
+    w->background = c->wm.next_background;
+    w->icon_w = c->wm.pref_icon_w;
+    w->icon_h = c->wm.pref_icon_h;
+    w->stack = w->background ? --c->wm.stack_bottom : ++c->wm.stack_top;
     w->config.rgb = 0;
     w->config.doublebuffer = 0;
     igl_planes_config_init(&w->config);
     w->pending = w->config;
     igl_state_init(&w->st, width, height);
-    c->windows[c->nwindows++] = w;
+    c->wm.windows[c->wm.nwindows++] = w;
     c->cur = w;
     /* The constraints were for this window (winopen(3G)). */
-    c->have_prefposition = c->have_prefsize = 0;
-    memset(&c->constraints, 0, sizeof c->constraints);
-    c->next_noport = c->next_background = 0;
-    c->pref_icon_w = c->pref_icon_h = 0;
+    c->wm.have_prefposition = c->wm.have_prefsize = 0;
+    memset(&c->wm.constraints, 0, sizeof c->wm.constraints);
+    c->wm.next_noport = c->wm.next_background = 0;
+    c->wm.pref_icon_w = c->wm.pref_icon_h = 0;
     igl_display_open(c, w);
     return w;
 }
@@ -205,10 +205,10 @@ long swinopen(long parent)
     }
     /* A subwindow fills its parent unless prefposition (relative to the
      * parent's origin) or prefsize says otherwise. */
-    if (!c->have_prefposition && !c->have_prefsize) {
-        c->pref_w = p->fb.width;
-        c->pref_h = p->fb.height;
-        c->have_prefsize = 1;
+    if (!c->wm.have_prefposition && !c->wm.have_prefsize) {
+        c->wm.pref_w = p->fb.width;
+        c->wm.pref_h = p->fb.height;
+        c->wm.have_prefsize = 1;
     }
     if (!(w = open_window(c, "swinopen", p->title, parent)))
         return -1;
@@ -232,7 +232,7 @@ void winclose(long gid)
     struct igl_context *c = igl_context();
     long i;
     struct igl_window *w;
-    if (igl_refused_in_handler(c, c->closing_by ? c->closing_by
+    if (igl_refused_in_handler(c, c->wm.closing_by ? c->wm.closing_by
                                                 : "winclose"))
         return;
     w = igl_window_find(c, gid, &i);
@@ -243,19 +243,19 @@ void winclose(long gid)
     /* Its subwindows go with it. */
     for (;;) {
         long k = 0;
-        while (k < c->nwindows && c->windows[k]->parent != gid)
+        while (k < c->wm.nwindows && c->wm.windows[k]->parent != gid)
             k++;
-        if (k == c->nwindows)
+        if (k == c->wm.nwindows)
             break;
-        winclose(c->windows[k]->gid);
+        winclose(c->wm.windows[k]->gid);
     }
     igl_window_find(c, gid, &i);
-    igl_output_flush(c, w, c->closing_by ? c->closing_by : "winclose");
-    memmove(&c->windows[i], &c->windows[i + 1],
-            (size_t)(c->nwindows - i - 1) * sizeof *c->windows);
-    c->nwindows--;
+    igl_output_flush(c, w, c->wm.closing_by ? c->wm.closing_by : "winclose");
+    memmove(&c->wm.windows[i], &c->wm.windows[i + 1],
+            (size_t)(c->wm.nwindows - i - 1) * sizeof *c->wm.windows);
+    c->wm.nwindows--;
     if (c->cur == w)
-        c->cur = c->nwindows ? c->windows[c->nwindows - 1] : NULL;
+        c->cur = c->wm.nwindows ? c->wm.windows[c->wm.nwindows - 1] : NULL;
     if (c->input.focus == gid)
         igl_input_focus(c, c->cur ? c->cur->gid : 0);
     igl_display_close(c, w);
@@ -327,7 +327,7 @@ void winpop(void)
     struct igl_context *c = igl_context();
     struct igl_window *w = igl_window_for(c, "winpop");
     if (w)
-        w->stack = ++c->stack_top;
+        w->stack = ++c->wm.stack_top;
 }
 
 void winpush(void)
@@ -335,7 +335,7 @@ void winpush(void)
     struct igl_context *c = igl_context();
     struct igl_window *w = igl_window_for(c, "winpush");
     if (w)
-        w->stack = --c->stack_bottom;
+        w->stack = --c->wm.stack_bottom;
 }
 
 /* windepth(3G): a window's place in the stack, for ordering windows
@@ -350,8 +350,8 @@ long windepth(long gid)
         igl_warn(c, "windepth", "no window %ld", gid);
         return 0;
     }
-    for (long i = 0; i < c->nwindows; i++)
-        depth += c->windows[i]->stack > w->stack;
+    for (long i = 0; i < c->wm.nwindows; i++)
+        depth += c->wm.windows[i]->stack > w->stack;
     return depth;
 }
 
@@ -453,8 +453,8 @@ long winattach(void)
 }
 
 /* For the next winopen, as prefsize is. */
-void noport(void) { igl_context()->next_noport = 1; }
-void imakebackground(void) { igl_context()->next_background = 1; }
+void noport(void) { igl_context()->wm.next_noport = 1; }
+void imakebackground(void) { igl_context()->wm.next_background = 1; }
 
 void iconsize(long x, long y)
 {
@@ -464,8 +464,8 @@ void iconsize(long x, long y)
                  y);
         return;
     }
-    c->pref_icon_w = x;
-    c->pref_icon_h = y;
+    c->wm.pref_icon_w = x;
+    c->wm.pref_icon_h = y;
 }
 
 /* Keeps x, y as one of the next window's constraints. */
@@ -482,27 +482,27 @@ static void constrain(const char *call, long pair[2], long x, long y)
 
 void minsize(long x, long y)
 {
-    constrain("minsize", igl_context()->constraints.min, x, y);
+    constrain("minsize", igl_context()->wm.constraints.min, x, y);
 }
 
 void maxsize(long x, long y)
 {
-    constrain("maxsize", igl_context()->constraints.max, x, y);
+    constrain("maxsize", igl_context()->wm.constraints.max, x, y);
 }
 
 void keepaspect(long x, long y)
 {
-    constrain("keepaspect", igl_context()->constraints.aspect, x, y);
+    constrain("keepaspect", igl_context()->wm.constraints.aspect, x, y);
 }
 
 void stepunit(long x, long y)
 {
-    constrain("stepunit", igl_context()->constraints.step, x, y);
+    constrain("stepunit", igl_context()->wm.constraints.step, x, y);
 }
 
 void fudge(long x, long y)
 {
-    constrain("fudge", igl_context()->constraints.fudge, x, y);
+    constrain("fudge", igl_context()->wm.constraints.fudge, x, y);
 }
 
 /* winconstraints(3G): the constraints given since winopen become the
@@ -514,37 +514,37 @@ void winconstraints(void)
     long width, height;
     if (!w)
         return;
-    if (c->have_prefposition) {
-        winposition(c->pref_x1, c->pref_x2, c->pref_y1, c->pref_y2);
+    if (c->wm.have_prefposition) {
+        winposition(c->wm.pref_x1, c->wm.pref_x2, c->wm.pref_y1, c->wm.pref_y2);
     } else {
-        width = c->have_prefsize ? c->pref_w : w->fb.width;
-        height = c->have_prefsize ? c->pref_h : w->fb.height;
-        if (!c->have_prefsize)
-            constrained_size(&c->constraints, &width, &height);
+        width = c->wm.have_prefsize ? c->wm.pref_w : w->fb.width;
+        height = c->wm.have_prefsize ? c->wm.pref_h : w->fb.height;
+        if (!c->wm.have_prefsize)
+            constrained_size(&c->wm.constraints, &width, &height);
         reshape(c, w, "winconstraints", w->x, w->y, width, height);
     }
-    c->have_prefposition = c->have_prefsize = 0;
-    memset(&c->constraints, 0, sizeof c->constraints);
+    c->wm.have_prefposition = c->wm.have_prefsize = 0;
+    memset(&c->wm.constraints, 0, sizeof c->wm.constraints);
 }
 
 void prefsize(long x, long y)
 {
     struct igl_context *c = igl_context();
-    c->pref_w = x;
-    c->pref_h = y;
-    c->have_prefsize = 1;
-    c->have_prefposition = 0;
+    c->wm.pref_w = x;
+    c->wm.pref_h = y;
+    c->wm.have_prefsize = 1;
+    c->wm.have_prefposition = 0;
 }
 
 void prefposition(long x1, long x2, long y1, long y2)
 {
     struct igl_context *c = igl_context();
-    c->pref_x1 = x1;
-    c->pref_x2 = x2;
-    c->pref_y1 = y1;
-    c->pref_y2 = y2;
-    c->have_prefposition = 1;
-    c->have_prefsize = 0;
+    c->wm.pref_x1 = x1;
+    c->wm.pref_x2 = x2;
+    c->wm.pref_y1 = y1;
+    c->wm.pref_y2 = y2;
+    c->wm.have_prefposition = 1;
+    c->wm.have_prefsize = 0;
 }
 
 /* (getsize) and (getorigin): the real functions, which the header's
@@ -572,12 +572,12 @@ void (getorigin)(long *x, long *y)
 /* One screen, one monitor.  setmonitor changes what getmonitor reports,
  * nothing else (there is no video timing headless). */
 long getwscrn(void) { return 0; }
-long getmonitor(void) { return igl_context()->monitor; }
+long getmonitor(void) { return igl_context()->wm.monitor; }
 
 long getothermonitor(void)
 {
     /* the format not shown: 60 Hz and NTSC are the IRIS's pair */
-    return igl_context()->monitor == HZ60 ? NTSC : HZ60;
+    return igl_context()->wm.monitor == HZ60 ? NTSC : HZ60;
 }
 
 void setmonitor(short type)
@@ -588,7 +588,7 @@ void setmonitor(short type)
         igl_warn(c, "setmonitor", "unknown monitor type %d (ignored)", type);
         return;
     }
-    c->monitor = type;
+    c->wm.monitor = type;
 }
 
 void gexit(void)
@@ -596,10 +596,10 @@ void gexit(void)
     struct igl_context *c = igl_context();
     if (igl_refused_in_handler(c, "gexit"))
         return;
-    c->closing_by = "gexit";
-    while (c->nwindows > 0)
-        winclose(c->windows[c->nwindows - 1]->gid);
-    c->closing_by = NULL;
+    c->wm.closing_by = "gexit";
+    while (c->wm.nwindows > 0)
+        winclose(c->wm.windows[c->wm.nwindows - 1]->gid);
+    c->wm.closing_by = NULL;
 }
 
 /* greset(3G) without the colour map: the drawing state, the cursor. */

@@ -10,11 +10,11 @@
 struct igl_window *igl_window_find(struct igl_context *c, long gid,
                                    long *index)
 {
-    for (long i = 0; i < c->nwindows; i++) {
-        if (c->windows[i]->gid == gid) {
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        if (c->wm.windows[i]->gid == gid) {
             if (index)
                 *index = i;
-            return c->windows[i];
+            return c->wm.windows[i];
         }
     }
     return NULL;
@@ -26,8 +26,8 @@ struct igl_window *igl_window_find(struct igl_context *c, long gid,
 struct igl_window *igl_window_at(struct igl_context *c, long x, long y)
 {
     struct igl_window *best = NULL;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *w = c->wm.windows[i];
         if (w->noport || x < w->x || y < w->y || x - w->x >= w->fb.width ||
             y - w->y >= w->fb.height)
             continue;
@@ -35,4 +35,11 @@ struct igl_window *igl_window_at(struct igl_context *c, long x, long y)
             best = w;
     }
     return best;
+}
+
+void igl_windows_init(struct igl_windows *wm)
+{
+    wm->next_gid = 1;
+    /* getmonitor(3G): the IRIS-4D/70G's monitor runs at 60 Hz. */
+    wm->monitor = HZ60;
 }
