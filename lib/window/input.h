@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * input.h - the input side of the library: device state and the event
- * queue (input.c), cursors (cursor.c), the scripted events of
- * IRISGL_EVENTS (events.c) and frame pacing (pace.c): which moments are
+ * queue (queue.c; the entry points are input.c's), cursors (cursor.c,
+ * cursor_look.c), the scripted events of IRISGL_EVENTS (events.c) and
+ * frame pacing (lib/output/pace.c, pace_clock.c): which moments are
  * frames, IRISGL_FRAMES, IRISGL_SECONDS and the last frame on a signal.
  *
  * The structs live in the one context (context.h embeds them); the
@@ -19,7 +20,7 @@
 struct igl_context;
 struct igl_window;
 
-/* ---- device state and the queue (input.c) -------------------------- */
+/* ---- device state and the queue (queue.c) -------------------------- */
 
 struct igl_valuator {
     Device dev;
@@ -115,7 +116,7 @@ void igl_input_clock(struct igl_context *c);
  * program). */
 int igl_input_winquit(struct igl_context *c, long gid);
 
-/* ---- cursors (cursor.c) --------------------------------------------- */
+/* ---- cursors (cursor.c; init and draw in cursor_look.c) ------------- */
 
 struct igl_cursor_glyph {
     short index;
