@@ -13,9 +13,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "context.h"
+#include "context.h"             /* igl_context, struct igl_window */
 #include "harness.h"
+#include "input.h"               /* igl_cursor_draw */
 #include "irisgl.h"
+#include "menu.h"                /* igl_menu_find */
+#include "window.h"              /* igl_window_find */
 
 static char last_warning[512];
 static int warnings;
