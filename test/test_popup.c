@@ -266,7 +266,8 @@ static void rgb_cursor_colour(void)
         }
     CHECK(lit == 0, "%ld cross-hair pixels wrong", lit);
     RGBcursor(99, 1, 2, 3, 0, 0, 0);
-    CHECK(irisgl_warning_count() == warnings + 1, "undefined glyph: no warning");
+    CHECK(irisgl_warning_count() == warnings + 1,
+          "undefined glyph: no warning");
     setcursor(3, 0, 0);
     px[9 * 16 + 0] = 0;
     igl_cursor_draw(c, px, 16, 16, 4, 9);

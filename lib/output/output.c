@@ -37,7 +37,8 @@ static void notice_unwritten(struct igl_context *c)
     igl_warn(c, "exit", "%ld frame%s drawn but not written: IRISGL_OUTPUT "
              "is not set (e.g. IRISGL_OUTPUT=frame%%04d.png or .exr writes "
              "them; IRISGL_QUIET=1 silences this notice)",
-             c->output.frames_unwritten, c->output.frames_unwritten == 1 ? "" : "s");
+             c->output.frames_unwritten,
+             c->output.frames_unwritten == 1 ? "" : "s");
 }
 
 /* At exit: the last frames, then, if the program asked for output and
@@ -57,7 +58,8 @@ void igl_output_at_exit(struct igl_context *c)
     if (c->wm.nwindows > 0 && !owns_a_window)
         return;
     notice_unwritten(c);
-    if (c->output.path && c->output.frames_failed > 0 && c->output.frames_ok == 0) {
+    if (c->output.path && c->output.frames_failed > 0 &&
+        c->output.frames_ok == 0) {
         char msg[96];
         snprintf(msg, sizeof msg, "no frame could be written (%ld failed); "
                  "exit status 1", c->output.frames_failed);

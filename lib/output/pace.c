@@ -78,7 +78,8 @@ static void frame_done(struct igl_context *c)
 {
     c->pace.frames++;
     igl_input_frame_ticks(c);
-    if ((c->output.frame_limit > 0 && c->pace.frames >= c->output.frame_limit) ||
+    if ((c->output.frame_limit > 0 &&
+         c->pace.frames >= c->output.frame_limit) ||
         out_of_time(c))
         exit(0);
     igl_display_poll(c, 0);

@@ -197,6 +197,8 @@ long qgetfd(void)
     return in->qfd[0];
 }
 
+/* ---- valuators ------------------------------------------------------- */
+
 long getvaluator(Device dev)
 {
     struct igl_context *c = polled();
@@ -242,6 +244,8 @@ void noise(Device v, short delta)
     if ((val = igl_input_valuator_state(c, v)))
         val->noise = delta;
 }
+
+/* ---- buttons --------------------------------------------------------- */
 
 Boolean getbutton(Device dev)
 {

@@ -17,6 +17,8 @@
 #include "context.h"
 #include "display.h"
 
+/* ---- the queue ------------------------------------------------------- */
+
 /* qgetfd's descriptor holds one byte while the queue is not empty, so
  * select or poll on it wakes when events wait. */
 void igl_input_queue_changed(struct igl_context *c)
@@ -25,10 +27,10 @@ void igl_input_queue_changed(struct igl_context *c)
     char byte = 0;
     if (!in->qfd_open)
         return;
-    if (c->input.nevents > 0 && !in->qfd_readable) {
+    if (in->nevents > 0 && !in->qfd_readable) {
         if (write(in->qfd[1], &byte, 1) == 1)
             in->qfd_readable = 1;
-    } else if (c->input.nevents == 0 && in->qfd_readable) {
+    } else if (in->nevents == 0 && in->qfd_readable) {
         if (read(in->qfd[0], &byte, 1) == 1)
             in->qfd_readable = 0;
     }
@@ -36,16 +38,17 @@ void igl_input_queue_changed(struct igl_context *c)
 
 void igl_input_enqueue(struct igl_context *c, Device dev, short val)
 {
-    void *grown = igl_grow(c->input.events, &c->input.events_cap, (size_t)c->input.nevents + 1,
-                           sizeof *c->input.events);
+    struct igl_input *in = &c->input;
+    void *grown = igl_grow(in->events, &in->events_cap,
+                           (size_t)in->nevents + 1, sizeof *in->events);
     if (!grown) {
         igl_warn(c, "qenter", "out of memory; event dropped");
         return;
     }
-    c->input.events = grown;
-    c->input.events[c->input.nevents].dev = dev;
-    c->input.events[c->input.nevents].val = val;
-    c->input.nevents++;
+    in->events = grown;
+    in->events[in->nevents].dev = dev;
+    in->events[in->nevents].val = val;
+    in->nevents++;
     igl_input_queue_changed(c);
 }
 
@@ -64,6 +67,8 @@ static long timer_period(const struct igl_input *in, int k)
 {
     return in->timer_period[k] > 0 ? in->timer_period[k] : 1;
 }
+
+/* ---- timers ---------------------------------------------------------- */
 
 /* qdevice(3G): "The maximum number of queue entries is 50"; a program
  * that fell behind its timer gets no more than that many at once. */
@@ -124,7 +129,8 @@ void igl_input_clock(struct igl_context *c)
 
 /* ---- valuators ------------------------------------------------------- */
 
-struct igl_valuator *igl_input_valuator_state(struct igl_context *c, Device dev)
+struct igl_valuator *igl_input_valuator_state(struct igl_context *c,
+                                              Device dev)
 {
     struct igl_input *in = &c->input;
     struct igl_valuator *v;
@@ -182,7 +188,8 @@ void igl_input_valuator(struct igl_context *c, Device dev, long value)
     if (moved < 0)
         moved = -moved;
     /* noise(3G): a valuator must move at least delta to be queued. */
-    if (c->input.queued && c->input.queued[dev] && moved > 0 && moved >= v->noise) {
+    if (c->input.queued && c->input.queued[dev] && moved > 0 &&
+        moved >= v->noise) {
         igl_input_enqueue(c, dev, (short)value);
         v->last_queued = value;
     }
@@ -262,9 +269,10 @@ Device igl_input_key_for_char(int ch)
 
 int igl_input_winquit(struct igl_context *c, long gid)
 {
-    if (!c->input.queued || !(c->input.queued[WINQUIT] || c->input.queued[WINSHUT]))
+    const unsigned char *queued = c->input.queued;
+    if (!queued || !(queued[WINQUIT] || queued[WINSHUT]))
         return 0;
-    igl_input_event(c, c->input.queued[WINQUIT] ? WINQUIT : WINSHUT, (short)gid);
+    igl_input_event(c, queued[WINQUIT] ? WINQUIT : WINSHUT, (short)gid);
     return 1;
 }
 

@@ -95,7 +95,8 @@ static int window_size(struct igl_context *c, const char *call, int *w,
     } else if (c->wm.next_background) {
         /* imakebackground: the whole screen, behind everything */
     } else if (c->wm.have_prefposition) {
-        long x1 = c->wm.pref_x1, x2 = c->wm.pref_x2, y1 = c->wm.pref_y1, y2 = c->wm.pref_y2;
+        long x1 = c->wm.pref_x1, x2 = c->wm.pref_x2;
+        long y1 = c->wm.pref_y1, y2 = c->wm.pref_y2;
         width = pixels_between(x1, x2);
         height = pixels_between(y1, y2);
         *x = clamp_to_int(x1 < x2 ? x1 : x2);
@@ -126,7 +127,8 @@ static struct igl_window *open_window(struct igl_context *c, const char *call,
     if (window_size(c, call, &width, &height, &x, &y) < 0)
         return NULL;
     void *windows = igl_grow(c->wm.windows, &c->wm.windows_cap,
-                             (size_t)c->wm.nwindows + 1, sizeof *c->wm.windows);
+                             (size_t)c->wm.nwindows + 1,
+                             sizeof *c->wm.windows);
     if (windows)
         c->wm.windows = windows;
     if (!windows || !(w = calloc(1, sizeof *w))) {
@@ -515,7 +517,8 @@ void winconstraints(void)
     if (!w)
         return;
     if (c->wm.have_prefposition) {
-        winposition(c->wm.pref_x1, c->wm.pref_x2, c->wm.pref_y1, c->wm.pref_y2);
+        winposition(c->wm.pref_x1, c->wm.pref_x2, c->wm.pref_y1,
+                    c->wm.pref_y2);
     } else {
         width = c->wm.have_prefsize ? c->wm.pref_w : w->fb.width;
         height = c->wm.have_prefsize ? c->wm.pref_h : w->fb.height;
