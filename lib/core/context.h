@@ -5,7 +5,8 @@
  *
  * Global to the process: the windows, the lighting definitions (lmdef
  * tables), the colour map, the display-list objects, the event queue and
- * the warning bookkeeping.  Per window: the framebuffer and the whole
+ * the warning bookkeeping, each stage's in a type its own header
+ * declares.  Per window: the framebuffer and the whole
  * drawing state, as IRIS GL keeps a graphics state per window.
  */
 #ifndef IGL_CONTEXT_H
@@ -21,7 +22,10 @@
 #include "irisgl.h"
 #include "light_state.h"
 #include "menu.h"
+#include "output.h"
 #include "raster.h"
+#include "warn.h"
+#include "window.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
 #define IGL_SCREEN_WIDTH 1280
@@ -256,14 +260,6 @@ struct igl_window {
     struct igl_shown *shown;    /* its desktop window (display_sdl.c) */
 };
 
-/* Size constraints for the next winopen (minsize, maxsize, keepaspect,
- * stepunit, fudge); 0 means not given. */
-struct igl_constraints {
-    long min[2], max[2];        /* x, y */
-    long aspect[2];
-    long step[2];
-    long fudge[2];
-};
 
 /* ---- display lists --------------------------------------------------- */
 
@@ -287,28 +283,23 @@ struct igl_nurbs;
 
 /* ---- the context --------------------------------------------------- */
 
-struct igl_warning_seen {
-    const char *call;
-    const char *what;
-    char *text;                 /* igl_warn_text: the message itself */
-};
-
-struct igl_event {
-    Device dev;
-    short val;
-};
-
 struct igl_context {
-    /* window constraints for the next winopen */
-    long pref_x1, pref_x2, pref_y1, pref_y2;
-    long pref_w, pref_h;
-    int have_prefposition, have_prefsize;
-
-    struct igl_window **windows;
-    long nwindows;
-    size_t windows_cap;
-    long next_gid;
+    /* ---- the core-window stages: the current window (everything uses
+     * it), the window manager (window.h), input and its queue, cursors,
+     * the event script, pacing (input.h), menus (menu.h), output and
+     * the live display (output.h), the textport (window.h), the
+     * warnings (warn.h) ---- */
     struct igl_window *cur;
+    struct igl_windows wm;
+    struct igl_input input;
+    struct igl_cursors cursors;
+    struct igl_menus menus;
+    struct igl_script script;
+    struct igl_pace pace;
+    struct igl_output output;
+    struct igl_textport textport;
+    struct igl_warnings warn;
+    /* ---- end of the core-window stages ---- */
 
     /* ---- drawing-state stages: the lmdef tables (light_state.h), the
      * fonts (font.h), the colour map (cmap.h), the defbasis matrices
@@ -339,42 +330,6 @@ struct igl_context {
     int replay_depth;
     int replay_abandoned;               /* unwinding a runaway callobj */
 
-    unsigned char *queued;              /* one flag per Device value */
-    struct igl_event *events;
-    long nevents;
-    size_t events_cap;
-
-    /* window manager, input, cursors, menus, the event script, frame
-     * pacing (window.c, input.c, cursor.c, menu.c, events.c, pace.c) */
-    struct igl_constraints constraints;
-    long pref_icon_w, pref_icon_h;
-    int next_noport, next_background;
-    long stack_top, stack_bottom;
-    long monitor;
-    struct igl_input input;
-    struct igl_cursors cursors;
-    struct igl_menus menus;
-    struct igl_script script;
-    struct igl_pace pace;
-    int display_state;                  /* display_sdl.c */
-
-    char *output_path;                  /* IRISGL_OUTPUT or irisgl_set_output */
-    int output_set_by_call;
-    long frame_limit;                   /* IRISGL_FRAMES, 0 = none */
-    long frames_unwritten;              /* drawn with nowhere to go */
-    long frames_saved;                  /* written by any means */
-    int output_notice_off;              /* IRISGL_QUIET, or already warned */
-    const char *closing_by;             /* gexit while it closes windows */
-    long frames_ok, frames_failed;      /* headless frame writes */
-
-    struct igl_warning_seen *warnings_seen;
-    long nwarnings_seen;
-    size_t warnings_cap;
-    long warning_count;
-    irisgl_warning_fn warning_fn;
-    void *warning_user;
-    int warning_depth;          /* warning handlers running now (emit) */
-
     /* picking, selection and feedback (select.c); NULL when rendering */
     struct igl_select *select;
     struct igl_names {                  /* loadname, pushname, popname */
@@ -394,14 +349,7 @@ struct igl_context {
     struct igl_bands *bands;
     int bands_failed;
 
-    /* ---- the textport (textport.c), hit codes (select.c) ---------- */
-    struct igl_textport {
-        int set;                        /* 0: textinit's defaults apply */
-        int shown;                      /* tpon / tpoff */
-        Screencoord rect[4];            /* left, right, bottom, top */
-        Colorindex text, page;          /* textcolor, pagecolor */
-        Colorindex text_mask, page_mask;
-    } textport;
+    /* ---- hit codes (select.c) ---------- */
     long hitcode;                       /* gethitcode's clipping bits */
     /* the 4D's pixel-transfer operations (pixel_xfer.c); NULL until set */
     struct igl_xfer *xfer;
@@ -411,34 +359,13 @@ struct igl_context {
 struct igl_context *igl_context(void);
 
 /* The current window, or NULL after one warning naming call. */
-struct igl_window *igl_window_for(struct igl_context *c, const char *call);
-/* The window on top at screen point (x, y), or NULL (window.c). */
-struct igl_window *igl_window_at(struct igl_context *c, long x, long y);
-
-/* Prints "irisgl: call: message" once per (call, fmt) pair. */
-void igl_warn(struct igl_context *c, const char *call, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-/* The re-entry rule (docs/design.md, "Re-entry"): whether a warning
- * handler is running, in which case call, which frees or reallocates a
- * window's memory that the call that warned may still be using, is
- * refused with one warning saying so (returns 1). */
-int igl_refused_in_handler(struct igl_context *c, const char *call);
-
-/* The same, once per distinct message text: for failures whose details
- * (a path, a reason) make them different problems. */
-void igl_warn_text(struct igl_context *c, const char *call, const char *msg);
-
-/* The environment variable name as a whole number in min..max: 1 with
- * *out set; 0 when unset or empty; -1 when malformed, after one warning
- * naming the variable and saying what it must be (never silently). */
-int igl_env_long(struct igl_context *c, const char *name, long min, long max,
-                 long *out);
-
-/* Forgets which warnings were printed, so each prints once more (the
- * tests call it before every case, so no case depends on another). */
-void igl_warnings_forget(struct igl_context *c);
-
+static inline struct igl_window *igl_window_for(struct igl_context *c,
+                                                const char *call)
+{
+    if (!c->cur)
+        igl_warn(c, call, "no window is open (call winopen first); ignored");
+    return c->cur;
+}
 
 /* Scratch buffer slot i of at least size bytes, kept between calls;
  * NULL when memory runs out (the slot keeps its old buffer).  Inline, so

@@ -12,26 +12,19 @@
  * drawn into since their last frame are written, and together count as
  * one frame.  IRISGL_FRAMES=N ends the program after N frames of either
  * kind; IRISGL_SECONDS=S after S seconds of wall-clock time, at the next
- * frame boundary (or, for a program that reaches none, at the next call).
+ * frame boundary (or, for a program that reaches none, at the next
+ * gflush, finish or look at the queue: igl_pace_poll).
  * On SIGINT and SIGTERM the last complete frames are what is left on disk
  * (igl_pace_signal_frame, run by the temporary-file registry's handler).
  */
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "context.h"
 #include "display.h"
 #include "output.h"
 #include "tempfile.h"
-
-static double monotonic(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 /* Runs in the fatal-signal handler of tempfile.c, before the temporaries
  * are removed and the process dies of the signal.  Every frame boundary
@@ -49,8 +42,8 @@ static void signal_frame(int sig)
     if (c->pace.writing)
         return;
     c->pace.writing = 1;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *w = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *w = c->wm.windows[i];
         if (!w->config.doublebuffer && w->dirty && !w->noport &&
             w->frames_written == 0)
             igl_output_flush(c, w, "signal");
@@ -60,7 +53,7 @@ static void signal_frame(int sig)
 void igl_pace_init(struct igl_context *c)
 {
     const char *s = getenv("IRISGL_SECONDS");
-    c->pace.start = monotonic();
+    c->pace.start = igl_pace_clock();
     if (s && *s) {
         char *end;
         double v = strtod(s, &end);
@@ -74,11 +67,6 @@ void igl_pace_init(struct igl_context *c)
     igl_tempfile_set_signal_hook(signal_frame);
 }
 
-double igl_pace_now(struct igl_context *c)
-{
-    return monotonic() - c->pace.start;
-}
-
 static int out_of_time(struct igl_context *c)
 {
     return c->pace.seconds > 0 && igl_pace_now(c) >= c->pace.seconds;
@@ -90,7 +78,8 @@ static void frame_done(struct igl_context *c)
 {
     c->pace.frames++;
     igl_input_frame_ticks(c);
-    if ((c->frame_limit > 0 && c->pace.frames >= c->frame_limit) ||
+    if ((c->output.frame_limit > 0 &&
+         c->pace.frames >= c->output.frame_limit) ||
         out_of_time(c))
         exit(0);
     igl_display_poll(c, 0);
@@ -116,8 +105,8 @@ void igl_pace_boundary(struct igl_context *c, struct igl_window *w,
                        const char *call)
 {
     int any = 0;
-    for (long i = 0; i < c->nwindows; i++) {
-        struct igl_window *win = c->windows[i];
+    for (long i = 0; i < c->wm.nwindows; i++) {
+        struct igl_window *win = c->wm.windows[i];
         if ((w && win != w) || !ends_frame(win))
             continue;
         c->pace.writing = 1;

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * input.h - the input side of the library: device state and the event
- * queue (input.c), cursors (cursor.c), the scripted events of
- * IRISGL_EVENTS (events.c) and frame pacing (pace.c): which moments are
+ * queue (queue.c; the entry points are input.c's), cursors (cursor.c,
+ * cursor_look.c), the scripted events of IRISGL_EVENTS (events.c) and
+ * frame pacing (lib/output/pace.c, pace_clock.c): which moments are
  * frames, IRISGL_FRAMES, IRISGL_SECONDS and the last frame on a signal.
  *
  * The structs live in the one context (context.h embeds them); the
@@ -19,7 +20,7 @@
 struct igl_context;
 struct igl_window;
 
-/* ---- device state and the queue (input.c) -------------------------- */
+/* ---- device state and the queue (queue.c) -------------------------- */
 
 struct igl_valuator {
     Device dev;
@@ -32,7 +33,16 @@ struct igl_tie {
     Device button, v1, v2;
 };
 
+struct igl_event {
+    Device dev;
+    short val;
+};
+
 struct igl_input {
+    unsigned char *queued;      /* one flag per Device value: qdevice */
+    struct igl_event *events;   /* the queue, oldest first */
+    long nevents;
+    size_t events_cap;
     unsigned char *buttons;     /* one bit per Device: pressed */
     struct igl_valuator *valuators;
     long nvaluators;
@@ -75,6 +85,21 @@ long igl_input_value(struct igl_context *c, Device dev);
 /* The input focus moves to gid (0: away from every window). */
 void igl_input_focus(struct igl_context *c, long gid);
 
+/* The queue changed: qgetfd's descriptor is made readable while events
+ * wait and drained when none do. */
+void igl_input_queue_changed(struct igl_context *c);
+
+/* Valuator dev's state, made with its defaults on first use; NULL when
+ * memory runs out. */
+struct igl_valuator *igl_input_valuator_state(struct igl_context *c,
+                                              Device dev);
+
+/* n timer ticks pass: each queued timer makes an event every period
+ * ticks; and the ticks until the next timer event, 0 with no timer
+ * queued. */
+void igl_input_ticks_pass(struct igl_context *c, long n);
+long igl_input_ticks_to_timer(const struct igl_context *c);
+
 /* The key (AKEY...) that types the character ch, or 0. */
 Device igl_input_key_for_char(int ch);
 
@@ -91,7 +116,7 @@ void igl_input_clock(struct igl_context *c);
  * program). */
 int igl_input_winquit(struct igl_context *c, long gid);
 
-/* ---- cursors (cursor.c) --------------------------------------------- */
+/* ---- cursors (cursor.c; init and draw in cursor_look.c) ------------- */
 
 struct igl_cursor_glyph {
     short index;
@@ -177,14 +202,15 @@ struct igl_pace {
     long limit;                 /* IRISGL_FRAMES, 0 = none */
     double seconds;             /* IRISGL_SECONDS, 0 = none */
     double start;               /* monotonic clock at start-up */
-    unsigned long calls;        /* entry points since the last clock check */
     volatile int writing;       /* a frame is being written */
     int dirty_before_clear;
 };
 
 void igl_pace_init(struct igl_context *c);
 
-/* Seconds since the library started (monotonic clock). */
+/* Seconds on the monotonic clock, and since the library started
+ * (pace_clock.c). */
+double igl_pace_clock(void);
 double igl_pace_now(struct igl_context *c);
 
 /* A double-buffered window swapped: one frame. */
@@ -203,8 +229,10 @@ void igl_pace_boundary(struct igl_context *c, struct igl_window *w,
 void igl_pace_before_clear(struct igl_context *c);
 void igl_pace_after_clear(struct igl_context *c);
 
-/* Called by the entry points now and then: IRISGL_SECONDS for programs
- * that reach no frame boundary. */
+/* IRISGL_SECONDS for a program that has reached no frame boundary yet,
+ * checked at the explicit points such a program does reach: gflush,
+ * finish and every look at the queue or the devices (qtest, qread,
+ * blkqread, getvaluator, getbutton).  The context getter polls nothing. */
 void igl_pace_poll(struct igl_context *c);
 
 #endif
