@@ -20,6 +20,7 @@
 #include "irisgl.h"
 #include "menu.h"
 #include "raster.h"
+#include "route.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
 #define IGL_SCREEN_WIDTH 1280
@@ -395,7 +396,6 @@ struct igl_basis {
     float m[4][4];
 };
 
-struct igl_select;
 struct igl_nurbs;
 
 /* ---- the context --------------------------------------------------- */
@@ -491,15 +491,9 @@ struct igl_context {
     void *warning_user;
     int warning_depth;          /* warning handlers running now (emit) */
 
-    /* picking, selection and feedback (select.c); NULL when rendering */
-    struct igl_select *select;
-    struct igl_names {                  /* loadname, pushname, popname */
-        short names[NAMESTACKDEPTH];
-        int depth;
-    } names;
-    short pick_size[2];                 /* picksize; 0 = the default */
-    int bbox_culled;                    /* bbox2 ended the object's replay */
-    Tag next_gentag;
+    /* where primitives go, picking, selection and feedback, the name
+     * stack, hit codes (route.h) */
+    struct igl_route route;
     /* curves and NURBS (curve.c, nurbs.c) */
     struct igl_basis *bases;
     long nbases;
@@ -515,7 +509,7 @@ struct igl_context {
     struct igl_bands *bands;
     int bands_failed;
 
-    /* ---- the textport (textport.c), hit codes (select.c) ---------- */
+    /* ---- the textport (textport.c) ---------------------------------- */
     struct igl_textport {
         int set;                        /* 0: textinit's defaults apply */
         int shown;                      /* tpon / tpoff */
@@ -523,7 +517,6 @@ struct igl_context {
         Colorindex text, page;          /* textcolor, pagecolor */
         Colorindex text_mask, page_mask;
     } textport;
-    long hitcode;                       /* gethitcode's clipping bits */
     /* the 4D's pixel-transfer operations (pixel_xfer.c); NULL until set */
     struct igl_xfer *xfer;
 };

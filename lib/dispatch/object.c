@@ -175,9 +175,9 @@ static void replay(struct igl_context *c, const struct igl_record *recs,
         igl_execute(c, &recs[i].op);
         if (c->replay_abandoned)
             return;
-        if (c->bbox_culled) {
+        if (c->route.bbox_culled) {
             /* bbox2(3G): the rest of this object is skipped. */
-            c->bbox_culled = 0;
+            c->route.bbox_culled = 0;
             return;
         }
     }

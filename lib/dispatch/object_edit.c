@@ -152,13 +152,13 @@ Tag gentag(void)
     struct igl_context *c = igl_context();
     /* gentag(3G): a tag unique within the open object. */
     do {
-        if (c->next_gentag <= 0 || c->next_gentag >= 0x7fffffffL)
-            c->next_gentag = 1;
+        if (c->route.next_gentag <= 0 || c->route.next_gentag >= 0x7fffffffL)
+            c->route.next_gentag = 1;
         else
-            c->next_gentag++;
+            c->route.next_gentag++;
     } while (c->recording &&
-             igl_object_tag_index(c->recording, c->next_gentag) != -2);
-    return c->next_gentag;
+             igl_object_tag_index(c->recording, c->route.next_gentag) != -2);
+    return c->route.next_gentag;
 }
 
 Boolean istag(Tag t)

@@ -13,7 +13,6 @@
  */
 #include "frame.h"
 
-#include "select.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -101,8 +100,10 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     int k = 0;
     int kind = igl_planes_kind(w->st.drawmode);
     memset(t, 0, sizeof *t);
-    /* pick, gselect and feedback draw nothing (select.c). */
-    if (igl_select_active(c))
+    /* pick, gselect and feedback draw nothing: while one is on, the
+     * route's sink is not the draw sink (route.h), and clears, pixel
+     * writes and text, which do not go through a sink, stop here. */
+    if (c->route.sink)
         return 0;
     t->work = &c->raster_work;
     if (kind >= 0) {

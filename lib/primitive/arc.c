@@ -191,7 +191,7 @@ void igl_arc_bbox2(struct igl_context *c, float xmin, float ymin, float x1,
     if (hi[0] < v->left || lo[0] > v->right + 1.0 || hi[1] < v->bottom ||
         lo[1] > v->top + 1.0 ||
         (hi[0] - lo[0] < xmin && hi[1] - lo[1] < ymin))
-        c->bbox_culled = 1;
+        c->route.bbox_culled = 1;
 }
 
 /* ---- immediate-mode calls ---------------------------------------------- */

@@ -17,6 +17,17 @@ struct igl_window_map {
 };
 void igl_viewport_map(const struct igl_state *st, struct igl_window_map *m);
 
+/* Clip-space point p (w > 0) to window x, y (pixels) and z (z-buffer
+ * units): the one viewport mapping every primitive goes through. */
+static inline void igl_window_map_point(const struct igl_window_map *m,
+                                        const float p[4], double out[3])
+{
+    double iw = 1.0 / p[3];
+    out[0] = m->cx + p[0] * iw * m->hx;
+    out[1] = m->cy + p[1] * iw * m->hy;
+    out[2] = m->zn + (p[2] * iw + 1.0) * 0.5 * m->zspan;
+}
+
 /* The current window, unless none is open or a primitive is open (then
  * one warning naming call and NULL). */
 struct igl_window *igl_prim_idle_window(struct igl_context *c,

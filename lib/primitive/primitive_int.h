@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * primitive_int.h - the vertex and primitive stage's steps that
- * primitive_shapes.c builds its shapes from, and the steps
- * primitive_modes.c adds to primitive.c's; nothing outside those three
- * files includes it.
+ * primitive_shapes.c builds its shapes from, the last step
+ * (primitive_emit.c) and the user clip planes of primitive_modes.c;
+ * nothing outside the stage's files includes it.
  */
 #ifndef IGL_PRIMITIVE_INT_H
 #define IGL_PRIMITIVE_INT_H
@@ -24,14 +24,19 @@ void igl_prim_make_vertex(struct igl_context *c, struct igl_state *st,
 void igl_prim_polygon_vertex(struct igl_context *c, struct igl_state *st,
                              const float obj[4]);
 
-/* Clips and draws one line segment or one point. */
+/* primitive_emit.c: clips one polygon, line segment or point, maps it
+ * to the window and hands it to the current sink (route.h).  flat is the
+ * polygon's vertex whose colour flat shading takes. */
+void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
+                           const struct igl_vertex *v, long n, long flat,
+                           int oldstyle);
 void igl_prim_emit_line(struct igl_context *c, struct igl_window *w,
                         const struct igl_vertex *a,
                         const struct igl_vertex *b);
 void igl_prim_emit_point(struct igl_context *c, struct igl_window *w,
                          const struct igl_vertex *v);
 
-/* ---- primitive_modes.c: user clip planes, polymode, the screen box -- */
+/* ---- primitive_modes.c: user clip planes ---------------------------- */
 
 /* The enabled user clip planes in clip space, in planes; their count, or
  * -1 when the projection cannot be inverted (nothing is drawn). */
@@ -53,19 +58,5 @@ igl_prim_user_clip_polygon(struct igl_context *c, const double planes[][4],
 int igl_prim_user_clip_line(const double planes[][4], int np,
                             struct igl_clip_vertex *a,
                             struct igl_clip_vertex *b, int nattr);
-
-/* Whether polygons are filled (polymode PYM_FILL). */
-int igl_prim_polymode_fills(const struct igl_state *st);
-
-/* Draws snapped polygon p's edges or vertices as polymode says, with
- * the colours and flat colour fill has. */
-void igl_prim_outline(struct igl_context *c, struct igl_window *w,
-                      const struct igl_raster_target *t,
-                      const struct igl_raster_mode *fill,
-                      const struct igl_raster_polygon *p);
-
-/* Grows the screen box (when tracking) by window pixels x0..x1, y0..y1. */
-void igl_prim_scrbox_note(struct igl_window *w, double x0, double x1,
-                          double y0, double y1);
 
 #endif

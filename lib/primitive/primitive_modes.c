@@ -3,8 +3,9 @@
  * primitive_modes.c - what the primitive stage does to a primitive
  * beside drawing it: user clip planes (clipplane(3G)), the polygon mode
  * (polymode(3G)) and the screen box (scrbox(3G), getscrbox(3G)); all
- * IRIS-4D calls the GL2 manual does not have.  primitive.c calls these
- * between clipping and the rasterizer.
+ * IRIS-4D calls the GL2 manual does not have.  primitive_emit.c clips
+ * by the user planes; the draw sink (route/draw_sink.c) outlines
+ * polygons and grows the screen box, which these calls set.
  */
 #include "primitive.h"
 #include "primitive_int.h"
@@ -12,9 +13,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "fragment.h"
 #include "matrix.h"
-#include "bands.h"
 
 /* ---- user clip planes --------------------------------------------------- */
 
@@ -198,41 +197,6 @@ void igl_prim_polymode(struct igl_context *c, long mode)
     w->st.polymode = (int)mode;
 }
 
-int igl_prim_polymode_fills(const struct igl_state *st)
-{
-    return st->polymode == 0 || st->polymode == PYM_FILL;
-}
-
-void igl_prim_outline(struct igl_context *c, struct igl_window *w,
-                      const struct igl_raster_target *t,
-                      const struct igl_raster_mode *fill,
-                      const struct igl_raster_polygon *p)
-{
-    const struct igl_state *st = &w->st;
-    struct igl_raster_mode m;
-    igl_fragment_mode(c, w, &m, 0, 0);
-    m.flat = fill->flat;
-    memcpy(m.flat_color, fill->flat_color, sizeof m.flat_color);
-    for (int i = 0; i < p->n; i++) {
-        int j = (i + 1) % p->n;
-        /* X, Y are 1/256 pixel with pixel i's centre at i + 0.5. */
-        float a[2] = { p->X[i] / 256.0f, p->Y[i] / 256.0f };
-        float b[2] = { p->X[j] / 256.0f, p->Y[j] / 256.0f };
-        if (st->polymode == PYM_POINT) {
-            /* pntsize(3G)'s n x n square, as emit_point draws it */
-            for (int dy = 0; dy < st->pntsize; dy++)
-                for (int dx = 0; dx < st->pntsize; dx++) {
-                    float q[2] = { a[0] + (float)(dx - (st->pntsize - 1) / 2),
-                                   a[1] + (float)(dy - (st->pntsize - 1) / 2) };
-                    igl_bands_point(c, t, &m, q, p->z[i], p->color[i]);
-                }
-            continue;
-        }
-        igl_bands_line(c, t, &m, a, p->z[i], p->color[i], b, p->z[j],
-                       p->color[j], st->linewidth);
-    }
-}
-
 /* ---- the screen box -------------------------------------------------------- */
 
 /* scrbox(3G) (IRIS-4D): SB_TRACK starts tracking the bounding box of the
@@ -266,35 +230,4 @@ void (getscrbox)(long *left, long *right, long *bottom, long *top)
     for (int k = 0; k < 4; k++)
         if (out[k])
             *out[k] = box[k];
-}
-
-/* Grows the box by the pixels x0..x1, y0..y1 (window pixel coordinates,
- * pixel i spanning [i, i+1)). */
-void igl_prim_scrbox_note(struct igl_window *w, double x0, double x1,
-                          double y0, double y1)
-{
-    struct igl_state *st = &w->st;
-    double lo[2] = { fmin(x0, x1), fmin(y0, y1) };
-    double hi[2] = { fmax(x0, x1), fmax(y0, y1) };
-    double size[2] = { w->fb.width - 1, w->fb.height - 1 };
-    long b[4];
-    if (!st->scrbox_mode)
-        return;
-    for (int k = 0; k < 2; k++) {
-        if (!(hi[k] >= 0) || !(lo[k] < size[k] + 1))
-            return;                     /* off the window (or NaN) */
-        b[2 * k] = (long)floor(fmax(lo[k], 0));
-        b[2 * k + 1] = (long)floor(fmin(hi[k], size[k]));
-    }
-    if (!st->scrbox_set) {
-        memcpy(st->scrbox, b, sizeof b);
-        st->scrbox_set = 1;
-        return;
-    }
-    for (int k = 0; k < 2; k++) {
-        if (b[2 * k] < st->scrbox[2 * k])
-            st->scrbox[2 * k] = b[2 * k];
-        if (b[2 * k + 1] > st->scrbox[2 * k + 1])
-            st->scrbox[2 * k + 1] = b[2 * k + 1];
-    }
 }

@@ -4,9 +4,10 @@
  * name stack (pick(3G), gselect(3G), endpick(3G), feedback(3G),
  * passthrough(3G); GL2 manual, with the IRIS-4D's 16-bit feedback).
  *
- * The primitive stage consults igl_select_active() after clipping: in
- * any of the three modes it calls igl_select_primitive() with the
- * clipped primitive in window coordinates and draws nothing.
+ * Each mode's begin sets the route's sink (route.h) to this file's
+ * selection sink, and its end back to the draw sink: the primitive stage
+ * hands every clipped primitive, in window coordinates, to the sink and
+ * nothing reaches the framebuffer meanwhile.
  *
  *   gselect: the selecting region is the view volume of the matrices in
  *            effect, so a primitive that survives clipping is a hit.
@@ -24,6 +25,8 @@
  */
 #include "select.h"
 
+#include "route.h"
+
 #include "matrix.h"
 #include "ops.h"
 
@@ -32,6 +35,8 @@
 #include <string.h>
 
 enum select_mode { MODE_PICK = 1, MODE_SELECT, MODE_FEEDBACK };
+
+enum igl_select_kind { IGL_SEL_POINT, IGL_SEL_LINE, IGL_SEL_POLYGON };
 
 struct igl_select {
     enum select_mode mode;
@@ -48,18 +53,14 @@ struct igl_select {
  * it open), in pixels. */
 #define DEFAULT_PICK_SIZE 10
 
-int igl_select_active(const struct igl_context *c)
-{
-    return c->select != NULL;
-}
 
 /* ---- hits ------------------------------------------------------------ */
 
 /* Appends the name stack as one hit, or notes the overflow. */
 static void flush_hit(struct igl_context *c)
 {
-    struct igl_select *s = c->select;
-    struct igl_names *ns = &c->names;
+    struct igl_select *s = c->route.select;
+    struct igl_names *ns = &c->route.names;
     if (!s || s->mode == MODE_FEEDBACK || !s->hit_pending)
         return;
     s->hit_pending = 0;
@@ -190,11 +191,11 @@ static void feed(struct igl_select *s, const struct igl_window *w,
         put_vertex(s, w, p, i);
 }
 
-void igl_select_primitive(struct igl_context *c, struct igl_window *w,
+static void select_primitive(struct igl_context *c, struct igl_window *w,
                           enum igl_select_kind kind,
                           const struct igl_raster_polygon *p)
 {
-    struct igl_select *s = c->select;
+    struct igl_select *s = c->route.select;
     if (!s || p->n < 1 || w != s->window)
         return;
     switch (s->mode) {
@@ -211,6 +212,75 @@ void igl_select_primitive(struct igl_context *c, struct igl_window *w,
     }
 }
 
+/* ---- the selection sink ---------------------------------------------------- */
+
+/* Lines and points reach the sink as floating window positions; they are
+ * snapped here as the rasterizer would snap them, so picking and feedback
+ * see the pixels drawing would touch. */
+static void select_vertices(struct igl_context *c, struct igl_window *w,
+                            enum igl_select_kind kind, const float p[][2],
+                            const double *z, const float *const *col, int n)
+{
+    int32_t X[2], Y[2];
+    float color[2][4];
+    struct igl_raster_polygon poly = { n, X, Y, z,
+                                       (const float (*)[4])color };
+    for (int i = 0; i < n; i++) {
+        X[i] = igl_raster_snap(p[i][0]);
+        Y[i] = igl_raster_snap(p[i][1]);
+        memcpy(color[i], col[i], sizeof color[i]);
+    }
+    select_primitive(c, w, kind, &poly);
+}
+
+static void sink_polygon(struct igl_context *c, struct igl_window *w,
+                         const struct igl_raster_mode *m,
+                         const struct igl_raster_polygon *p)
+{
+    (void)m;
+    select_primitive(c, w, IGL_SEL_POLYGON, p);
+}
+
+static void sink_line(struct igl_context *c, struct igl_window *w,
+                      const struct igl_raster_mode *m, const float p[2][2],
+                      const double z[2], const float *const col[2])
+{
+    (void)m;
+    select_vertices(c, w, IGL_SEL_LINE, p, z, col, 2);
+}
+
+static void sink_point(struct igl_context *c, struct igl_window *w,
+                       const struct igl_raster_mode *m, const float p[2],
+                       double z, const float col[4])
+{
+    const float q[1][2] = { { p[0], p[1] } };
+    const float *const cols[1] = { col };
+    (void)m;
+    select_vertices(c, w, IGL_SEL_POINT, q, &z, cols, 1);
+}
+
+/* ---- hit codes ------------------------------------------------------------ */
+
+/* gethitcode(3G): "a cumulative record of clipping plane hits", bit 0
+ * left, 1 right, 2 bottom, 3 top, 4 near, 5 far: the clipper's own
+ * outcode bits (clip.h), ORed over every vertex the clipper sees while
+ * picking or selecting (clearhitcode(3G): "in picking and selecting
+ * modes").  The planes are the view volume's: picking's narrow region is
+ * tested in window coordinates here, not by the clippers. */
+static void note_clip(struct igl_context *c, const float clip[4])
+{
+    if (c->route.select && c->route.select->mode != MODE_FEEDBACK)
+        c->route.hitcode |= (long)(igl_clip_outcode(clip) & 0x3fu);
+}
+
+/* Pick, gselect and feedback all take this sink: nothing is drawn. */
+static const struct igl_sink select_sink = {
+    .note_clip = note_clip,
+    .polygon = sink_polygon,
+    .line = sink_line,
+    .point = sink_point,
+};
+
 /* ---- entering and leaving the modes ------------------------------------ */
 
 static void begin_mode(struct igl_context *c, const char *call,
@@ -225,7 +295,7 @@ static void begin_mode(struct igl_context *c, const char *call,
         igl_warn(c, call, "not allowed inside makeobj (ignored)");
         return;
     }
-    if (c->select) {
+    if (c->route.select) {
         igl_warn(c, call, "picking, selecting or feedback is already on "
                  "(ignored)");
         return;
@@ -244,8 +314,8 @@ static void begin_mode(struct igl_context *c, const char *call,
     s->size = buffer && size > 0 ? size : 0;
     if (mode == MODE_PICK) {
         long mx = getvaluator(MOUSEX), my = getvaluator(MOUSEY), ox, oy;
-        double dx = c->pick_size[0] ? c->pick_size[0] : DEFAULT_PICK_SIZE;
-        double dy = c->pick_size[1] ? c->pick_size[1] : DEFAULT_PICK_SIZE;
+        double dx = c->route.pick_size[0] ? c->route.pick_size[0] : DEFAULT_PICK_SIZE;
+        double dy = c->route.pick_size[1] ? c->route.pick_size[1] : DEFAULT_PICK_SIZE;
         getorigin(&ox, &oy);
         /* picksize(3G): centred on the cursor, in window pixels. */
         s->pick_box[0] = (double)(mx - ox) - dx / 2;
@@ -253,13 +323,14 @@ static void begin_mode(struct igl_context *c, const char *call,
         s->pick_box[2] = (double)(my - oy) - dy / 2;
         s->pick_box[3] = (double)(my - oy) + dy / 2;
     }
-    c->select = s;
+    c->route.select = s;
+    c->route.sink = &select_sink;
 }
 
 static long end_mode(struct igl_context *c, const char *call,
                      enum select_mode mode)
 {
-    struct igl_select *s = c->select;
+    struct igl_select *s = c->route.select;
     long result, size;
     int first_hit_lost;
     if (!s || s->mode != mode) {
@@ -277,7 +348,8 @@ static long end_mode(struct igl_context *c, const char *call,
     first_hit_lost = mode != MODE_FEEDBACK && s->overflow && s->hits == 0;
     size = s->size;
     free(s);
-    c->select = NULL;
+    c->route.select = NULL;
+    c->route.sink = NULL;               /* the draw sink */
     /* Warned once the mode is over: a handler may start another. */
     if (first_hit_lost)
         igl_warn(c, call, "the buffer of %ld shorts is too small for the "
@@ -314,8 +386,8 @@ void picksize(short deltax, short deltay)
         igl_warn(c, "picksize", "sizes must be positive (ignored)");
         return;
     }
-    c->pick_size[0] = deltax;
-    c->pick_size[1] = deltay;
+    c->route.pick_size[0] = deltax;
+    c->route.pick_size[1] = deltay;
 }
 
 void feedback(void *buffer, long size)
@@ -341,7 +413,7 @@ static void transform_point(const char *call, float x, float y, float z,
                             float w)
 {
     struct igl_context *c = igl_context();
-    struct igl_select *s = c->select;
+    struct igl_select *s = c->route.select;
     struct igl_window *win;
     if (c->recording) {
         igl_warn(c, call, "available only in immediate mode (ignored)");
@@ -389,20 +461,9 @@ void xfpt4s(Scoord x, Scoord y, Scoord z, Scoord w)
 
 /* ---- hit codes ------------------------------------------------------------ */
 
-/* gethitcode(3G): "a cumulative record of clipping plane hits", bit 0
- * left, 1 right, 2 bottom, 3 top, 4 near, 5 far: the clipper's own
- * outcode bits (clip.h), ORed over every vertex the clipper sees while
- * picking or selecting (clearhitcode(3G): "in picking and selecting
- * modes").  The planes are the view volume's: picking's narrow region is
- * tested in window coordinates here, not by the clippers. */
-void igl_select_note_clip(struct igl_context *c, const float clip[4])
-{
-    if (c->select && c->select->mode != MODE_FEEDBACK)
-        c->hitcode |= (long)(igl_clip_outcode(clip) & 0x3fu);
-}
-
-long gethitcode(void) { return igl_context()->hitcode; }
-void clearhitcode(void) { igl_context()->hitcode = 0; }
+/* gethitcode(3G), clearhitcode(3G): the bits note_clip gathers. */
+long gethitcode(void) { return igl_context()->route.hitcode; }
+void clearhitcode(void) { igl_context()->route.hitcode = 0; }
 
 /* ---- the name stack ------------------------------------------------------ */
 
@@ -412,12 +473,12 @@ void clearhitcode(void) { igl_context()->hitcode = 0; }
 void igl_select_initnames(struct igl_context *c)
 {
     flush_hit(c);
-    c->names.depth = 0;
+    c->route.names.depth = 0;
 }
 
 void igl_select_loadname(struct igl_context *c, long name)
 {
-    struct igl_names *ns = &c->names;
+    struct igl_names *ns = &c->route.names;
     flush_hit(c);
     /* loadname(3G): replaces the top name (an empty stack gains one). */
     if (ns->depth == 0)
@@ -427,7 +488,7 @@ void igl_select_loadname(struct igl_context *c, long name)
 
 void igl_select_pushname(struct igl_context *c, long name)
 {
-    struct igl_names *ns = &c->names;
+    struct igl_names *ns = &c->route.names;
     if (ns->depth >= NAMESTACKDEPTH) {
         igl_warn(c, "pushname", "name stack full (%d names; ignored)",
                  NAMESTACKDEPTH);
@@ -439,7 +500,7 @@ void igl_select_pushname(struct igl_context *c, long name)
 
 void igl_select_popname(struct igl_context *c)
 {
-    struct igl_names *ns = &c->names;
+    struct igl_names *ns = &c->route.names;
     if (ns->depth == 0) {
         igl_warn(c, "popname", "name stack empty (ignored)");
         return;
@@ -450,7 +511,7 @@ void igl_select_popname(struct igl_context *c)
 
 void igl_select_passthrough(struct igl_context *c, long token)
 {
-    struct igl_select *s = c->select;
+    struct igl_select *s = c->route.select;
     if (!s || s->mode != MODE_FEEDBACK) {
         /* passthrough(3G): available only in feedback mode. */
         igl_warn(c, "passthrough", "not in feedback mode (ignored)");
