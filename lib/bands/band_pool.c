@@ -267,15 +267,3 @@ void igl_bands_set_threads(struct igl_context *c, int n)
         stop_workers(tl);
     tl->threads = n;
 }
-
-/* ---- extensions ------------------------------------------------------- */
-
-void irisgl_set_threads(int n)
-{
-    igl_bands_set_threads(igl_context(), n);
-}
-
-int irisgl_get_threads(void)
-{
-    return igl_bands_threads(igl_context());
-}

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * bands.c - recording primitives into batches and drawing a batch band
- * by band.
+ * bands.c - recording primitives into batches (band_draw.c draws a
+ * batch band by band, band_pool.c hands batches to the threads).
  *
  * A batch is an arena of copied primitives (their target, mode and
  * vertices) and, for each horizontal band of BAND_ROWS framebuffer rows,
@@ -26,12 +26,9 @@
 #include "base.h"
 #include "bands_int.h"
 
-/* Rows a band holds: a 1280-pixel band is 320 KB of colour and z. */
-#define BAND_ROWS 32
-/* Estimated work (pixels touched, plus a fixed cost a primitive) that
- * makes a batch worth handing to an idle pool; and the bounds past which
- * a batch waits for a busy pool rather than growing. */
-#define SUBMIT_WORK (128.0 * 1024.0)
+/* The bounds past which a batch waits for a busy pool rather than
+ * growing, and the fixed cost counted a primitive (SUBMIT_WORK:
+ * bands_int.h). */
 #define PRIMITIVE_WORK 64.0
 #define BATCH_BYTES ((size_t)8 << 20)
 #define BATCH_COMMANDS ((size_t)1 << 16)
@@ -41,66 +38,6 @@
 #define MANY_VERTICES 64
 #define LONG_LINE_ROWS (3.0 * BAND_ROWS)
 
-/* ---- recording -------------------------------------------------------- */
-
-enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL };
-
-/* Where and how a run of primitives draws: the target and mode as given,
- * the pattern copied into the arena (its offset; 0 for none). */
-struct cmd_state {
-    struct igl_raster_target t;
-    struct igl_raster_mode m;
-    size_t pattern;
-    size_t pattern_bytes;
-};
-
-/* n, then (at POLYGON_HEADER, aligned for them) z[n], color[n][4],
- * X[n], Y[n] */
-struct polygon_data {
-    int n;
-};
-#define POLYGON_HEADER 16
-
-struct line_data {
-    float p0[2], p1[2];
-    double z0, z1;
-    float c0[4], c1[4];
-    int width;
-};
-
-struct point_data {
-    float p[2];
-    double z;
-    float c[4];
-};
-
-struct fill_data {
-    struct igl_frame_fill f;    /* f.m is the state's mode */
-};
-
-#define ALIGN 16
-
-static void batch_reset(struct igl_batch *b)
-{
-    b->used = ALIGN;            /* offset 0 means "none" */
-    b->ncmds = 0;
-    b->last_state = 0;
-    b->work = 0.0;
-    for (size_t i = 0; i < b->nbands; i++)
-        b->bands[i].n = 0;
-    b->nbands = 0;
-    b->width = b->height = 0;
-}
-
-void igl_batch_free(struct igl_batch *b)
-{
-    free(b->arena);
-    free(b->cmds);
-    for (size_t i = 0; i < b->bands_cap; i++)
-        free(b->bands[i].cmd);
-    free(b->bands);
-    memset(b, 0, sizeof *b);
-}
 
 /* Room for size bytes in the arena: the offset, or 0 when memory runs
  * out. */
@@ -414,13 +351,13 @@ failed:
 }
 
 void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
-                    const struct igl_frame_fill *f)
+                    const struct igl_band_fill *f)
 {
     struct igl_batch *b = recording(c, t);
     size_t used, state, data, b0, b1;
     struct fill_data *fd;
     if (!b) {
-        igl_frame_fill_rect(t, &t->clip, f);
+        igl_band_fill_rect(t, &t->clip, f);
         return;
     }
     if (!band_range(t, t->clip.bottom, t->clip.top, &b0, &b1)) {
@@ -443,110 +380,6 @@ void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
     return;
 failed:
     record_failed(c, b, used, 0);
-    igl_frame_fill_rect(t, &t->clip, f);
+    igl_band_fill_rect(t, &t->clip, f);
 }
 
-/* ---- drawing one band ------------------------------------------------- */
-
-/* Limits t to band's rows: the tile window (raster.h); 0 when the band
- * misses t's clip rectangle. */
-static int band_target(struct igl_raster_target *t, size_t band)
-{
-    long bottom = (long)band * BAND_ROWS, top = bottom + BAND_ROWS - 1;
-    t->tile = t->clip;
-    if (t->tile.bottom < bottom)
-        t->tile.bottom = (int)bottom;
-    if (t->tile.top > top)
-        t->tile.top = (int)top;
-    return t->tile.bottom <= t->tile.top;
-}
-
-/* A band's thread's copy of the state its commands draw with, taken
- * again only when a command's state differs from the last one's. */
-struct band_state {
-    size_t state;               /* arena offset, 0 before the first */
-    int drawable;               /* the band meets the state's clip */
-    struct igl_raster_target t;
-    struct igl_raster_mode m;
-};
-
-static void take_state(const struct igl_batch *b, size_t state, size_t band,
-                       struct igl_raster_work *work, struct band_state *bs)
-{
-    const struct cmd_state *s = (const struct cmd_state *)(b->arena + state);
-    bs->state = state;
-    bs->t = s->t;
-    bs->m = s->m;
-    if (s->pattern)
-        bs->m.pattern = (const unsigned short *)(b->arena + s->pattern);
-    bs->t.work = work;
-    bs->drawable = band_target(&bs->t, band);
-}
-
-static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
-                     const struct band_state *bs)
-{
-    const char *d = b->arena + cm->data;
-    const struct igl_raster_target *t = &bs->t;
-    const struct igl_raster_mode *m = &bs->m;
-    switch (cm->kind) {
-    case CMD_POLYGON: {
-        struct igl_raster_polygon p;
-        size_t n = (size_t)((const struct polygon_data *)d)->n;
-        d += POLYGON_HEADER;
-        p.n = (int)n;
-        p.z = (const double *)d;
-        d += n * sizeof *p.z;
-        p.color = (const float (*)[4])d;
-        d += n * sizeof *p.color;
-        p.X = (const int32_t *)d;
-        d += n * sizeof *p.X;
-        p.Y = (const int32_t *)d;
-        igl_raster_fill_polygon(t, m, &p);
-        break;
-    }
-    case CMD_LINE: {
-        const struct line_data *l = (const struct line_data *)d;
-        igl_raster_line(t, m, l->p0, l->z0, l->c0, l->p1, l->z1, l->c1,
-                        l->width);
-        break;
-    }
-    case CMD_POINT: {
-        const struct point_data *pt = (const struct point_data *)d;
-        igl_raster_point(t, m, pt->p, pt->z, pt->c);
-        break;
-    }
-    default: {
-        struct igl_frame_fill f = ((const struct fill_data *)d)->f;
-        f.m = *m;
-        igl_frame_fill_rect(t, &t->tile, &f);
-        break;
-    }
-    }
-}
-
-void igl_batch_draw_band(const struct igl_batch *b, size_t band,
-                         struct igl_raster_work *work)
-{
-    const struct igl_band *bd = &b->bands[band];
-    const struct igl_cmd *cmds = b->cmds;
-    struct band_state bs;
-    bs.state = 0;
-    for (size_t i = 0; i < bd->n; i++) {
-        const struct igl_cmd *cm = &cmds[bd->cmd[i]];
-        if (cm->state != bs.state)
-            take_state(b, cm->state, band, work, &bs);
-        if (bs.drawable)
-            draw_cmd(b, cm, &bs);
-    }
-}
-
-int igl_batch_small(const struct igl_batch *b)
-{
-    return b->work < SUBMIT_WORK / 8;
-}
-
-void igl_batch_clear(struct igl_batch *b)
-{
-    batch_reset(b);
-}

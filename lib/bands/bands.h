@@ -15,7 +15,6 @@
 #define IGL_TILES_H
 
 #include "context.h"
-#include "frame.h"
 #include "raster.h"
 
 /* The rasterizing threads in use (IRISGL_THREADS, or the cores this
@@ -38,9 +37,18 @@ void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
 void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
                      const struct igl_raster_mode *m, const float p[2],
                      double z, const float col[4]);
-/* A clear of t's clip rectangle (igl_frame_fill_rect). */
+/* A clear: the draw buffers take rgba and/or the z buffer z; through
+ * m's write mask and pattern when masked (clear(3G)). */
+struct igl_band_fill {
+    int do_color, do_z, masked;
+    uint32_t rgba;
+    int32_t z;
+    struct igl_raster_mode m;
+};
+
+/* A clear of t's clip rectangle. */
 void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
-                    const struct igl_frame_fill *f);
+                    const struct igl_band_fill *f);
 
 /* Returns when everything recorded so far is in the framebuffer. */
 void igl_bands_sync(struct igl_context *c);

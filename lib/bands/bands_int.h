@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * bands_int.h - what the recording side (bands.c) and the worker pool
- * (band_pool.c) of parallel rasterization share.
+ * bands_int.h - what the recording side (bands.c), the drawing side
+ * (band_draw.c) and the worker pool (band_pool.c) of parallel
+ * rasterization share: the batch and the layout of its commands.
  */
 #ifndef IGL_TILES_INT_H
 #define IGL_TILES_INT_H
@@ -14,6 +15,51 @@
 #include <sys/types.h>
 
 #include "bands.h"
+
+/* Rows a band holds: a 1280-pixel band is 320 KB of colour and z. */
+#define BAND_ROWS 32
+/* Estimated work (pixels touched, plus a fixed cost a primitive) that
+ * makes a batch worth handing to an idle pool. */
+#define SUBMIT_WORK (128.0 * 1024.0)
+
+/* ---- a batch's commands, as bands.c records and band_draw.c reads them */
+
+enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL };
+
+/* Where and how a run of primitives draws: the target and mode as given,
+ * the pattern copied into the arena (its offset; 0 for none). */
+struct cmd_state {
+    struct igl_raster_target t;
+    struct igl_raster_mode m;
+    size_t pattern;
+    size_t pattern_bytes;
+};
+
+/* n, then (at POLYGON_HEADER, aligned for them) z[n], color[n][4],
+ * X[n], Y[n] */
+struct polygon_data {
+    int n;
+};
+#define POLYGON_HEADER 16
+
+struct line_data {
+    float p0[2], p1[2];
+    double z0, z1;
+    float c0[4], c1[4];
+    int width;
+};
+
+struct point_data {
+    float p[2];
+    double z;
+    float c[4];
+};
+
+struct fill_data {
+    struct igl_band_fill f;    /* f.m is the state's mode */
+};
+
+#define ALIGN 16
 
 /* One recorded primitive: its kind and where its state and data lie in
  * the batch's arena. */
@@ -72,6 +118,13 @@ int igl_pool_busy(struct igl_bands *tl);
 /* Hands the recording batch to the pool, after waiting for the one it
  * draws; recording goes on in the other batch. */
 void igl_bands_submit(struct igl_context *c, struct igl_bands *tl);
+
+/* ---- band_draw.c --------------------------------------------------------- */
+
+/* Does the clear f on the rectangle r (inside t's clip) of t. */
+void igl_band_fill_rect(const struct igl_raster_target *t,
+                        const struct igl_rect *r,
+                        const struct igl_band_fill *f);
 
 /* Whether the batch holds so little work that waiting for threads to
  * draw it would cost more than drawing it. */

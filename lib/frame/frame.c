@@ -131,56 +131,6 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     return k > 0 && untiled(w, t);
 }
 
-/* Fills the rectangle [x0, x0+n) x [y0, y1] of a w-wide buffer with one
- * 32-bit value: the first row by hand, the others copied from it, since
- * memcpy moves memory faster than any loop here (clears are a large part
- * of a frame: 1280x1024 colour and z). */
-static void fill_block(uint32_t *buf, int w, int x0, int n, int y0, int y1,
-                       uint32_t v)
-{
-    uint32_t *first = buf + (size_t)y0 * (size_t)w + (size_t)x0;
-    for (int i = 0; i < n; i++)
-        first[i] = v;
-    for (int y = y0 + 1; y <= y1; y++)
-        memcpy(buf + (size_t)y * (size_t)w + (size_t)x0, first,
-               (size_t)n * sizeof *first);
-}
-
-/* The same through a write mask (bits in m->keepmask stay as they are)
- * and a pattern (clear(3G)). */
-static void fill_block_masked(uint32_t *buf, int w, int x0, int n, int y0,
-                              int y1, uint32_t v,
-                              const struct igl_raster_mode *m)
-{
-    uint32_t keep = m->keepmask;
-    for (int y = y0; y <= y1; y++) {
-        uint32_t *row = buf + (size_t)y * (size_t)w + (size_t)x0;
-        for (int i = 0; i < n; i++)
-            if (!m->pattern || igl_raster_pattern_on(m, x0 + i, y))
-                row[i] = (v & ~keep) | (row[i] & keep);
-    }
-}
-
-void igl_frame_fill_rect(const struct igl_raster_target *t,
-                         const struct igl_rect *r,
-                         const struct igl_frame_fill *f)
-{
-    int n = r->right - r->left + 1;
-    for (int b = 0; b < 2 && f->do_color; b++) {
-        if (!t->color[b])
-            continue;
-        if (f->masked)
-            fill_block_masked(t->color[b], t->width, r->left, n, r->bottom,
-                              r->top, f->rgba, &f->m);
-        else
-            fill_block(t->color[b], t->width, r->left, n, r->bottom, r->top,
-                       f->rgba);
-    }
-    if (f->do_z)
-        fill_block((uint32_t *)t->z, t->width, r->left, n, r->bottom, r->top,
-                   (uint32_t)f->z);
-}
-
 /* Fills the clip rectangle of the draw buffers with rgba (through the
  * write mask and pattern of m, when given) and/or the z buffer with z;
  * the raster threads do it band by band (bands.c). */
@@ -189,7 +139,7 @@ static void fill_rect(struct igl_context *c, struct igl_window *w,
                       const struct igl_raster_mode *m)
 {
     struct igl_raster_target t;
-    struct igl_frame_fill f;
+    struct igl_band_fill f;
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;

@@ -31,20 +31,6 @@ uint32_t *igl_frame_visible(const struct igl_window *w);
 int igl_frame_target(struct igl_context *c, struct igl_window *w,
                      struct igl_raster_target *t);
 
-/* A clear: the draw buffers take rgba and/or the z buffer z; through
- * m's write mask and pattern when masked (clear(3G)). */
-struct igl_frame_fill {
-    int do_color, do_z, masked;
-    uint32_t rgba;
-    int32_t z;
-    struct igl_raster_mode m;
-};
-
-/* Does the clear f on the rectangle r (inside t's clip) of t. */
-void igl_frame_fill_rect(const struct igl_raster_target *t,
-                         const struct igl_rect *r,
-                         const struct igl_frame_fill *f);
-
 void igl_frame_swap(struct igl_window *w);
 
 long igl_frame_read(struct igl_window *w, long x1, long y1, long x2, long y2,
