@@ -85,19 +85,7 @@ void igl_fragment_state_init(struct igl_state *st)
     st->pattern = 0;
     st->afunc = AF_ALWAYS;              /* afunction: no alpha test */
     st->aref = 0;
-    igl_fragment_gconfig(st);
-}
-
-void igl_fragment_gconfig(struct igl_state *st)
-{
-    /* gconfig(3G): every plane writable; drawing in the normal planes. */
-    st->writemask = 0xffffffffu;
-    st->drawmode = NORMALDRAW;
-    for (int k = 0; k <= IGL_PLANE_KINDS; k++) {
-        memset(&st->mode_save[k], 0, sizeof st->mode_save[k]);
-        st->mode_save[k].color[3] = 1.0f;
-        st->mode_save[k].writemask = 0xffffffffu;
-    }
+    igl_planes_mode_reset(st);
 }
 
 /* ---- write masks and logic operations --------------------------------- */

@@ -36,8 +36,6 @@ enum { IGL_WRITEMASK, IGL_WMPACK };
 /* A window's fragment state after winopen (and greset). */
 void igl_fragment_state_init(struct igl_state *st);
 
-/* What gconfig resets: write masks and the drawing mode. */
-void igl_fragment_gconfig(struct igl_state *st);
 
 /* getgdesc answers for write masks, logic ops, patterns, smoothing,
  * colour maps and the system planes; 0 for inquiries it does not know. */

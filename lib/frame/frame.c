@@ -131,6 +131,40 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     return k > 0 && untiled(w, t);
 }
 
+/* ---- the framebuffer door ---------------------------------------------- */
+
+void igl_frame_settle(struct igl_context *c)
+{
+    igl_bands_sync(c);
+}
+
+/* A rectangle with its corners in order (a viewport may be given with
+ * right < left or top < bottom). */
+static struct igl_rect ordered(const struct igl_rect *r)
+{
+    struct igl_rect o;
+    o.left = r->left < r->right ? r->left : r->right;
+    o.right = r->left < r->right ? r->right : r->left;
+    o.bottom = r->bottom < r->top ? r->bottom : r->top;
+    o.top = r->bottom < r->top ? r->top : r->bottom;
+    return o;
+}
+
+int igl_frame_direct(struct igl_context *c, struct igl_window *w,
+                     struct igl_raster_target *t)
+{
+    struct igl_rect v = ordered(&w->st.viewport);
+    /* pixel writes and text draw straight into the framebuffer */
+    igl_frame_settle(c);
+    if (!igl_frame_target(c, w, t))
+        return 0;
+    if (t->clip.left < v.left) t->clip.left = v.left;
+    if (t->clip.right > v.right) t->clip.right = v.right;
+    if (t->clip.bottom < v.bottom) t->clip.bottom = v.bottom;
+    if (t->clip.top > v.top) t->clip.top = v.top;
+    return t->clip.left <= t->clip.right && t->clip.bottom <= t->clip.top;
+}
+
 /* Fills the clip rectangle of the draw buffers with rgba (through the
  * write mask and pattern of m, when given) and/or the z buffer with z;
  * the raster threads do it band by band (bands.c). */
@@ -212,8 +246,9 @@ void igl_frame_czclear(struct igl_context *c, long cval, long zval)
     fill_rect(c, w, 1, rgba, 1, (int32_t)zval, NULL);
 }
 
-void igl_frame_swap(struct igl_window *w)
+void igl_frame_swap(struct igl_context *c, struct igl_window *w)
 {
+    igl_frame_settle(c);
     if (w->config.doublebuffer && w->fb.color[1])
         w->fb.front ^= 1;
 }
@@ -268,7 +303,7 @@ void igl_frame_write(struct igl_context *c, struct igl_window *w, long x1,
 {
     struct igl_raster_target t;
     long n = 0;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;

@@ -26,13 +26,36 @@ void igl_frame_release(struct igl_framebuffer *fb);
 uint32_t *igl_frame_visible(const struct igl_window *w);
 
 /* Fills t with the window's draw buffers and the clip rectangle (the
- * screen mask inside the window); returns 0 when nothing can be drawn.
- * Whoever then draws marks the window dirty (changed since written). */
+ * screen mask inside the window); returns 0 when nothing can be drawn
+ * (nor while picking, selecting or feeding back).  For the bands: t is
+ * drawn through igl_bands_*; whoever then draws marks the window dirty
+ * (changed since written). */
 int igl_frame_target(struct igl_context *c, struct igl_window *w,
                      struct igl_raster_target *t);
 
-void igl_frame_swap(struct igl_window *w);
+/* ---- the framebuffer door -------------------------------------------
+ * Primitives and clears reach the buffers through the bands, which may
+ * still be drawing them on other threads.  Everything else that touches
+ * a window's buffers comes through here, and these calls wait for the
+ * bands first, so their callers never do. */
 
+/* Returns when everything drawn so far is in the buffers: before
+ * reading them (igl_frame_read, readdisplay, output), swapping, or
+ * reallocating and freeing them. */
+void igl_frame_settle(struct igl_context *c);
+
+/* For drawing on the calling thread (pixel writes, text): the target as
+ * igl_frame_target gives it with its clip narrowed to the viewport too,
+ * after the bands are settled; 0 when nothing can be drawn.  The caller
+ * marks the window dirty when it changes a pixel. */
+int igl_frame_direct(struct igl_context *c, struct igl_window *w,
+                     struct igl_raster_target *t);
+
+/* Swaps a double-buffered window's buffers (after settling them). */
+void igl_frame_swap(struct igl_context *c, struct igl_window *w);
+
+/* Reads a rectangle (pixels outside the window read as 0); the caller
+ * has settled the framebuffer (igl_frame_settle) first. */
 long igl_frame_read(struct igl_window *w, long x1, long y1, long x2, long y2,
                     unsigned long *out);
 void igl_frame_write(struct igl_context *c, struct igl_window *w, long x1,

@@ -32,51 +32,12 @@
 #include "frame.h"
 #include "pixel_xfer.h"
 #include "planes.h"
-#include "bands.h"
-
-static struct igl_rect ordered(const struct igl_rect *r)
-{
-    struct igl_rect o;
-    o.left = r->left < r->right ? r->left : r->right;
-    o.right = r->left < r->right ? r->right : r->left;
-    o.bottom = r->bottom < r->top ? r->bottom : r->top;
-    o.top = r->bottom < r->top ? r->top : r->bottom;
-    return o;
-}
-
-int igl_pixel_target(struct igl_context *c, struct igl_window *w,
-                     struct igl_raster_target *t)
-{
-    struct igl_rect v = ordered(&w->st.viewport);
-    /* pixel writes and text draw straight into the framebuffer */
-    igl_bands_sync(c);
-    if (!igl_frame_target(c, w, t))
-        return 0;
-    if (t->clip.left < v.left) t->clip.left = v.left;
-    if (t->clip.right > v.right) t->clip.right = v.right;
-    if (t->clip.bottom < v.bottom) t->clip.bottom = v.bottom;
-    if (t->clip.top > v.top) t->clip.top = v.top;
-    return t->clip.left <= t->clip.right && t->clip.bottom <= t->clip.top;
-}
 
 /* ---- pixmode memory layouts ------------------------------------------- */
 
 static int pm_size(const struct igl_pixmode *pm)
 {
     return pm->size ? pm->size : 32;
-}
-
-/* The element a 24- or 32-bit pixel has in memory: an unsigned long
- * (one 32-bit pixel per element, the header's rule for pixel arrays), or
- * a 4-byte integer where the caller's array has 4-byte elements (the
- * sized lrectread/lrectwrite of irisgl.h, "64-bit out-parameters": on
- * the IRIS an unsigned long was 4 bytes).  Any other size, a row of a
- * two-dimensional array among them, is taken as unsigned long, as the
- * unsized calls take it. */
-size_t igl_pixel_word(size_t element_size)
-{
-    return element_size == sizeof(uint32_t) ? sizeof(uint32_t)
-                                            : sizeof(unsigned long);
 }
 
 /* Pixel k of memory holding size-bit pixels: 1 and 4 bits packed into
@@ -250,7 +211,7 @@ static void write_rect(struct igl_context *c, struct igl_window *w,
     double dw = floor((double)s->w * zx), dh = floor((double)s->h * zy);
     long x0, y0, x1, y1, n = 0;
     unsigned long *vals;
-    if (s->w <= 0 || s->h <= 0 || !igl_pixel_target(c, w, &t))
+    if (s->w <= 0 || s->h <= 0 || !igl_frame_direct(c, w, &t))
         return;
     /* The destination, clipped in double so huge zooms cannot overflow. */
     x0 = x > t.clip.left ? x : t.clip.left;
@@ -402,7 +363,7 @@ static unsigned long *read_values(struct igl_context *c, struct igl_window *w,
     if (!v)
         igl_warn(c, call, "out of memory for the rectangle (ignored)");
     else {
-        igl_bands_sync(c);
+        igl_frame_settle(c);
         igl_frame_read(w, x1, y1, x2, y2, v);
     }
     return v;
@@ -518,7 +479,7 @@ void rectcopy(Screencoord x1, Screencoord y1, Screencoord x2, Screencoord y2,
      * source into a 64 x 64 window reads 4096 pixels.  write_rect takes
      * every value before it stores one, so overlapping copies still move
      * the old pixels. */
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     s.frame = w;
     s.frame_x = x1;
     s.frame_y = y1;
@@ -699,6 +660,21 @@ void pixmode(long mode, long value)
     if (!ok)
         igl_warn(c, "pixmode", "value %ld is not valid for mode %ld (ignored)",
                  value, mode);
+}
+
+/* pixmodef: pixmode with a float value.  Every pixmode parameter of the
+ * 70G is an integer, so an integral value is pixmode's; anything else
+ * names no setting there is. */
+void pixmodef(long mode, float value)
+{
+    if (!(value >= -2147483648.0f && value < 2147483648.0f) ||
+        value != floorf(value)) {
+        igl_warn(igl_context(), "pixmodef", "value %g for mode %ld: the "
+                 "70G's pixmode parameters are integers (ignored)",
+                 (double)value, mode);
+        return;
+    }
+    pixmode(mode, (long)value);
 }
 
 void zdraw(Boolean b)

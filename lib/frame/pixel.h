@@ -8,18 +8,19 @@
 #ifndef IGL_PIXEL_H
 #define IGL_PIXEL_H
 
-#include "context.h"
-#include "raster.h"
-
-/* The window's raster target with its clip rectangle narrowed to the
- * viewport as well as the screen mask (what text and pixel writes may
- * touch); 0 when nothing can be drawn. */
-int igl_pixel_target(struct igl_context *c, struct igl_window *w,
-                     struct igl_raster_target *t);
+#include <stddef.h>
+#include <stdint.h>
 
 /* The bytes of one element of a caller's pixel array of element_size
  * bytes: 4 where the elements are 4 bytes (an unsigned long on the IRIS),
- * else an unsigned long (irisgl.h, "64-bit out-parameters"). */
-size_t igl_pixel_word(size_t element_size);
+ * else an unsigned long (irisgl.h, "64-bit out-parameters": on the IRIS
+ * an unsigned long was 4 bytes).  Any other size, a row of a
+ * two-dimensional array among them, is taken as unsigned long, as the
+ * unsized calls take it. */
+static inline size_t igl_pixel_word(size_t element_size)
+{
+    return element_size == sizeof(uint32_t) ? sizeof(uint32_t)
+                                            : sizeof(unsigned long);
+}
 
 #endif

@@ -30,7 +30,6 @@
 #include "frame.h"
 #include "pixel.h"
 #include "planes.h"
-#include "bands.h"
 
 struct igl_xfer {
     float scale[4], bias[4];            /* pixeltransfer, r g b a */
@@ -446,21 +445,6 @@ void readcomponent(long mode)
         x->read_channel = mode == RC_ABGR ? -1 : (int)(mode - RC_RED);
 }
 
-/* pixmodef: pixmode with a float value.  Every pixmode parameter of the
- * 70G is an integer, so an integral value is pixmode's; anything else
- * names no setting there is. */
-void pixmodef(long mode, float value)
-{
-    if (!(value >= -2147483648.0f && value < 2147483648.0f) ||
-        value != floorf(value)) {
-        igl_warn(igl_context(), "pixmodef", "value %g for mode %ld: the "
-                 "70G's pixmode parameters are integers (ignored)",
-                 (double)value, mode);
-        return;
-    }
-    pixmode(mode, (long)value);
-}
-
 /* ---- readdisplay ------------------------------------------------------- */
 
 /* readdisplay(3G): screen coordinates, corners in either order, packed
@@ -481,7 +465,7 @@ static long read_display(Screencoord x1, Screencoord y1, Screencoord x2,
         igl_warn(c, "readdisplay", "NULL array (ignored)");
         return 0;
     }
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     for (long y = ya; y <= yb; y++)
         for (long x = xa; x <= xb; x++) {
             struct igl_window *w = igl_window_at(c, x, y);

@@ -12,21 +12,14 @@
  * planes hold 0 (the design notes give the IRIS-4D/70G's plane counts).
  * Colour-map windows store indices: the normal planes' index goes through
  * the colour map (or the small map setmap chose, in multimap mode) here,
- * and only here.
+ * and only here.  The calls that set the modes and planes are in
+ * planes_api.c; this file is what the other stages call.
  */
 #include "planes.h"
 
 #include <stdlib.h>
+#include <string.h>
 
-#include "color.h"
-#include "fragment.h"
-#include "frame.h"
-#include "bands.h"
-
-/* Planes of each system kind on the IRIS-4D/70G: the 4 system planes
- * beside the 24 colour planes, 2 for the pop-up menus (shared with the
- * overlay or the underlay) and 2 for the cursor. */
-#define PLANES_PER_KIND 2
 
 int igl_planes_kind(int drawmode)
 {
@@ -170,8 +163,8 @@ void igl_planes_config_init(struct igl_config *cfg)
 
 void igl_planes_gconfig(struct igl_context *c, struct igl_window *w)
 {
-    /* Planes given to the other kind lose what was drawn in them. */
-    igl_bands_sync(c);
+    /* Planes given to the other kind lose what was drawn in them (gconfig
+     * has settled the framebuffer before, frame.h's door). */
     if (!w->config.overlay_planes) {
         free(w->fb.plane[IGL_PLANE_OVER]);
         w->fb.plane[IGL_PLANE_OVER] = NULL;
@@ -183,118 +176,17 @@ void igl_planes_gconfig(struct igl_context *c, struct igl_window *w)
     if (c->multimap != w->config.multimap)
         c->current_map = 0;
     c->multimap = w->config.multimap;
-    igl_fragment_gconfig(&w->st);
+    igl_planes_mode_reset(&w->st);
 }
 
-/* ---- drawmode --------------------------------------------------------- */
-
-static int slot_of(int drawmode)
+void igl_planes_mode_reset(struct igl_state *st)
 {
-    int kind = igl_planes_kind(drawmode);
-    return kind < 0 ? IGL_PLANE_KINDS : kind;
-}
-
-/* drawmode(3G) (IRIS-4D, 1987): "available only in immediate mode", so
- * it is not recorded into objects. */
-void drawmode(long mode)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "drawmode");
-    struct igl_mode_save *from, *to;
-    if (!w)
-        return;
-    if (mode != NORMALDRAW && igl_planes_kind((int)mode) < 0) {
-        igl_warn(c, "drawmode", "unknown mode %ld (ignored)", mode);
-        return;
+    /* gconfig(3G): every plane writable; drawing in the normal planes. */
+    st->writemask = 0xffffffffu;
+    st->drawmode = NORMALDRAW;
+    for (int k = 0; k <= IGL_PLANE_KINDS; k++) {
+        memset(&st->mode_save[k], 0, sizeof st->mode_save[k]);
+        st->mode_save[k].color[3] = 1.0f;
+        st->mode_save[k].writemask = 0xffffffffu;
     }
-    /* drawmode(3G): each mode keeps its own colour and write mask. */
-    from = &w->st.mode_save[slot_of(w->st.drawmode)];
-    to = &w->st.mode_save[slot_of((int)mode)];
-    from->color_index = w->st.color_index;
-    for (int k = 0; k < 4; k++)
-        from->color[k] = w->st.color[k];
-    from->writemask = w->st.writemask;
-    w->st.drawmode = (int)mode;
-    w->st.color_index = to->color_index;
-    for (int k = 0; k < 4; k++)
-        w->st.color[k] = to->color[k];
-    w->st.writemask = to->writemask;
-}
-
-/* pupmode(3G): "enables the two highest-order bitplanes", the pop-up
- * menu planes, for writing; endpupmode(3G) disables them.  The 4D's
- * drawmode(PUPDRAW) and drawmode(NORMALDRAW) are the same switch. */
-void pupmode(void) { drawmode(PUPDRAW); }
-void endpupmode(void) { drawmode(NORMALDRAW); }
-/* pupcolor(3G) (GL2): the colour drawing into the pop-up planes uses,
- * 1 to 3 (PUP_COLOR, PUP_BLACK, PUP_WHITE).  That is PUPDRAW's own
- * colour (drawmode keeps one per mode), set without leaving the current
- * mode.  Immediate only, as the page says: never recorded. */
-void pupcolor(long c)
-{
-    struct igl_context *ctx = igl_context();
-    struct igl_window *w = igl_window_for(ctx, "pupcolor");
-    long mode;
-    if (!w)
-        return;
-    mode = w->st.drawmode;
-    if (mode != PUPDRAW)
-        drawmode(PUPDRAW);
-    igl_color_index(ctx, c);
-    if (mode != PUPDRAW)
-        drawmode(mode);
-}
-
-long getdrawmode(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getdrawmode");
-    return w ? w->st.drawmode : NORMALDRAW;
-}
-
-/* overlay(3G), underlay(3G): how many of the shared planes each gets,
- * taking effect at gconfig; on the 70G they share PLANES_PER_KIND planes,
- * so giving one kind planes takes them from the other. */
-static void share_planes(const char *call, long planes, int is_overlay)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, call);
-    if (!w)
-        return;
-    if (planes < 0 || planes > PLANES_PER_KIND) {
-        igl_warn(c, call, "%ld planes asked for; the IRIS-4D/70G has 0..%d "
-                 "(ignored)", planes, PLANES_PER_KIND);
-        return;
-    }
-    if (is_overlay) {
-        w->pending.overlay_planes = (int)planes;
-        if (planes)
-            w->pending.underlay_planes = 0;
-    } else {
-        w->pending.underlay_planes = (int)planes;
-        if (planes)
-            w->pending.overlay_planes = 0;
-    }
-}
-
-void overlay(long planes) { share_planes("overlay", planes, 1); }
-void underlay(long planes) { share_planes("underlay", planes, 0); }
-
-/* ---- the public resolve ----------------------------------------------- */
-
-unsigned int irisgl_rgba(const unsigned int *buffer, long x, long y)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "irisgl_rgba");
-    if (!w || !buffer || x < 0 || y < 0 || x >= w->fb.width ||
-        y >= w->fb.height)
-        return 0;
-    igl_bands_sync(c);
-    if ((const uint32_t *)buffer != w->fb.color[0] &&
-        (const uint32_t *)buffer != w->fb.color[1]) {
-        igl_warn(c, "irisgl_rgba", "not a colour buffer of the current "
-                 "window");
-        return 0;
-    }
-    return igl_frame_rgba(c, w, (const uint32_t *)buffer,
-                          (size_t)y * (size_t)w->fb.width + (size_t)x);
 }

@@ -8,6 +8,11 @@
 
 #include "context.h"
 
+/* Planes of each system kind on the IRIS-4D/70G: the 4 system planes
+ * beside the 24 colour planes, 2 for the pop-up menus (shared with the
+ * overlay or the underlay) and 2 for the cursor. */
+#define PLANES_PER_KIND 2
+
 /* The system plane kind a drawmode draws into, or -1 for NORMALDRAW. */
 int igl_planes_kind(int drawmode);
 
@@ -28,8 +33,13 @@ void igl_planes_config_init(struct igl_config *cfg);
 
 /* gconfig: the new configuration's planes and colour-map mode take
  * effect; write masks, logic op and drawing mode return to their
- * defaults (gconfig(3G)). */
+ * defaults (gconfig(3G)).  The caller has settled the framebuffer
+ * (igl_frame_settle): planes given to the other kind are freed. */
 void igl_planes_gconfig(struct igl_context *c, struct igl_window *w);
+
+/* The drawing mode and write masks as gconfig leaves them: NORMALDRAW,
+ * every plane writable, each mode's saved colour and mask cleared. */
+void igl_planes_mode_reset(struct igl_state *st);
 
 /* Loads the default maps of the system planes (greset). */
 void igl_planes_map_init(struct igl_context *c);

@@ -28,7 +28,6 @@
 #include "context.h"
 #include "frame.h"
 #include "planes.h"
-#include "bands.h"
 
 /* IRISGL_DISPLAY=window asks for the live display; unset, empty or
  * "headless" is headless, and any other value is one warning, then
@@ -332,7 +331,7 @@ static const uint32_t *shown_pixels(struct igl_context *c,
 {
     size_t n = (size_t)w->fb.width * (size_t)w->fb.height;
     struct igl_shown *s = w->shown;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     if (!igl_frame_needs_resolve(c, w))
         return igl_frame_visible(w);
     uint32_t *p = igl_grow(s->rgba, &s->rgba_size, n, sizeof *p);

@@ -21,7 +21,6 @@
 #include "frame.h"
 #include "image.h"
 #include "planes.h"
-#include "bands.h"
 
 /* A program that drew frames with nowhere to send them is told so once,
  * at exit: headless, a silent run that writes nothing looks like a
@@ -195,7 +194,7 @@ static int write_frame(struct igl_context *c, struct igl_window *w,
     float *depth = NULL;
     uint32_t *shown = NULL;
     int rc;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     memset(&img, 0, sizeof img);
     img.width = w->fb.width;
     img.height = w->fb.height;

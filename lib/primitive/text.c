@@ -25,7 +25,6 @@
 #include "frame.h"
 #include "matrix.h"
 #include "ops.h"
-#include "pixel.h"
 #include "primitive.h"
 #include "raster.h"
 
@@ -110,7 +109,7 @@ void igl_text_charstr(struct igl_context *c, const float *codes, long n)
     f = igl_font_current(c, &w->st);
     if (!f || cp->undefined)
         return;
-    drawable = igl_pixel_target(c, w, &t);
+    drawable = igl_frame_direct(c, w, &t);
     if (drawable) {
         w->dirty = 1;
         /* The mode a point would be drawn with: the current colour (an

@@ -28,7 +28,6 @@
 #include "output.h"
 #include "planes.h"
 #include "state.h"
-#include "bands.h"
 
 /* ---- windows --------------------------------------------------------- */
 
@@ -274,7 +273,7 @@ void winclose(long gid)
     if (c->input.focus == gid)
         igl_input_focus(c, c->cur ? c->cur->gid : 0);
     igl_display_close(c, w);
-    igl_bands_sync(c);          /* its buffers are freed */
+    igl_frame_settle(c);          /* its buffers are freed */
     free_window(w);
 }
 
@@ -410,7 +409,7 @@ static int reshape(struct igl_context *c, struct igl_window *w,
     if (check_size(c, call, width, height) < 0)
         return -1;
     if (width != w->fb.width || height != w->fb.height) {
-        igl_bands_sync(c);      /* the old buffers are freed */
+        igl_frame_settle(c);      /* the old buffers are freed */
         if (igl_frame_alloc(&w->fb, (int)width, (int)height,
                             w->config.doublebuffer) < 0) {
             igl_warn(c, call, "out of memory for a %ldx%ld framebuffer "
@@ -665,7 +664,7 @@ void gconfig(void)
     struct igl_window *w = igl_window_for(c, "gconfig");
     if (!w || igl_refused_in_handler(c, "gconfig"))
         return;
-    igl_bands_sync(c);          /* buffers may be freed */
+    igl_frame_settle(c);          /* buffers may be freed */
     if (w->pending.doublebuffer != w->config.doublebuffer &&
         igl_frame_alloc(&w->fb, w->fb.width, w->fb.height,
                         w->pending.doublebuffer) < 0) {
@@ -706,8 +705,7 @@ void swapbuffers(void)
     /* swapbuffers(3G): ignored in single-buffer mode. */
     if (!w || !w->config.doublebuffer)
         return;
-    igl_bands_sync(c);
-    igl_frame_swap(w);
+    igl_frame_swap(c, w);
     igl_output_swapped(c, w);
 }
 
@@ -776,13 +774,13 @@ long gversion(char v[12])
 /* A program that never swaps shows its frame when it flushes. */
 void gflush(void)
 {
-    igl_bands_sync(igl_context());
+    igl_frame_settle(igl_context());
     igl_pace_boundary(igl_context(), NULL, "gflush");
 }
 
 void finish(void)
 {
-    igl_bands_sync(igl_context());
+    igl_frame_settle(igl_context());
     igl_pace_boundary(igl_context(), NULL, "finish");
 }
 
@@ -862,7 +860,7 @@ int irisgl_get_framebuffer(irisgl_framebuffer *fb)
     struct igl_window *w = igl_window_for(c, "irisgl_get_framebuffer");
     if (!w || !fb)
         return -1;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     fb->width = w->fb.width;
     fb->height = w->fb.height;
     fb->front = igl_frame_visible(w);
