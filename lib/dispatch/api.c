@@ -715,6 +715,14 @@ void lmbind(short target, short index)
 
 void lmcolor(long mode) { opi(IGL_OP_LMCOLOR, mode, 0, 0, 0, 1); }
 
+/* ---- the name stack (handlers: route/select.c) ------------------------ */
+
+void initnames(void) { op0(IGL_OP_INITNAMES); }
+void loadname(short name) { opi(IGL_OP_LOADNAME, name, 0, 0, 0, 1); }
+void pushname(short name) { opi(IGL_OP_PUSHNAME, name, 0, 0, 0, 1); }
+void popname(void) { op0(IGL_OP_POPNAME); }
+void passthrough(short token) { opi(IGL_OP_PASSTHROUGH, token, 0, 0, 0, 1); }
+
 /* ---- callfunc ---------------------------------------------------------- */
 
 /* callfunc(3G): the function and its arguments are packed into the op's

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * fragment.c - what happens to each fragment besides its colour and depth:
- * write masks, logic operations, line styles, polygon patterns and the
- * smoothing calls, and the raster mode every primitive is drawn with.
+ * write masks, logic operations, line styles and polygon patterns (the
+ * recorded calls' handlers; the immediate calls are fragment_api.c's),
+ * and the raster mode every primitive is drawn with.
  *
  * Write masks and logic ops act bitwise on the stored 32-bit value in
  * both modes (writemask(3G), logicop(3G)): a colour index of up to 12
@@ -19,11 +20,6 @@
 #include "planes.h"
 
 /* ---- the raster mode ------------------------------------------------- */
-
-static uint32_t planes_mask(int planes)
-{
-    return planes >= 32 ? 0xffffffffu : ((uint32_t)1 << planes) - 1;
-}
 
 static const unsigned short *pattern_rows(const struct igl_context *c,
                                           long n, int *size)
@@ -51,7 +47,7 @@ void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
     m->inclusive = inclusive;
     m->index = igl_planes_index(w);
     if (m->index) {
-        m->planes = planes_mask(igl_planes_count(c, w, st->drawmode));
+        m->planes = igl_planes_mask(igl_planes_count(c, w, st->drawmode));
         m->keepmask = ~st->writemask & m->planes;
     } else {
         m->keepmask = ~st->writemask;
@@ -88,8 +84,7 @@ void igl_fragment_state_init(struct igl_state *st)
     igl_planes_mode_reset(st);
 }
 
-/* ---- write masks and logic operations --------------------------------- */
-
+/* ---- write masks, logic operations, line styles, patterns ------------- */
 
 void igl_fragment_writemask(struct igl_context *c, long mask, long call)
 {
@@ -110,7 +105,7 @@ void igl_fragment_writemask(struct igl_context *c, long mask, long call)
                      "RGBwritemask)");
             return;
         }
-        planes = planes_mask(igl_planes_count(c, w, w->st.drawmode));
+        planes = igl_planes_mask(igl_planes_count(c, w, w->st.drawmode));
         if (v & ~(unsigned long)planes)
             igl_warn(c, name, "mask 0x%lx is wider than the %d planes; the "
                      "extra bits are dropped", v,
@@ -143,27 +138,6 @@ void igl_fragment_rgbwritemask(struct igl_context *c, long r, long g, long b)
     w->st.writemask = v;
 }
 
-void gRGBmask(short *r, short *g, short *b)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "gRGBmask");
-    uint32_t v = w ? w->st.writemask : 0;
-    if (r) *r = (short)(v & 0xff);
-    if (g) *g = (short)((v >> 8) & 0xff);
-    if (b) *b = (short)((v >> 16) & 0xff);
-}
-
-long getwritemask(void)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, "getwritemask");
-    if (!w)
-        return 0;
-    if (!igl_planes_index(w))
-        return (long)(w->st.writemask & 0xffffffu);
-    return (long)(w->st.writemask &
-                  planes_mask(igl_planes_count(c, w, w->st.drawmode)));
-}
-
 void igl_fragment_logicop(struct igl_context *c, long op)
 {
     struct igl_window *w = igl_window_for(c, "logicop");
@@ -181,32 +155,6 @@ void igl_fragment_logicop(struct igl_context *c, long op)
     }
 }
 
-/* ---- line styles -------------------------------------------------------- */
-
-void deflinestyle(short n, Linestyle ls)
-{
-    struct igl_context *c = igl_context();
-    if (n <= 0) {
-        igl_warn(c, "deflinestyle", "index %d: 0 is the solid style and "
-                 "cannot be redefined; indices are 1..32767 (ignored)", n);
-        return;
-    }
-    if ((size_t)n >= c->linestyles_cap) {
-        size_t old = c->linestyles_cap;
-        void *grown = igl_grow(c->linestyles, &c->linestyles_cap,
-                               (size_t)n + 1, sizeof *c->linestyles);
-        if (!grown) {
-            igl_warn(c, "deflinestyle", "out of memory (ignored)");
-            return;
-        }
-        c->linestyles = grown;
-        memset(c->linestyles + old, 0,
-               (c->linestyles_cap - old) * sizeof *c->linestyles);
-    }
-    c->linestyles[n].bits = ls;
-    c->linestyles[n].defined = 1;
-}
-
 void igl_fragment_linestyle(struct igl_context *c, long n)
 {
     struct igl_window *w = igl_window_for(c, "setlinestyle");
@@ -219,12 +167,6 @@ void igl_fragment_linestyle(struct igl_context *c, long n)
         return;
     }
     w->st.linestyle = n;
-}
-
-long getlstyle(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getlstyle");
-    return w ? w->st.linestyle : 0;
 }
 
 void igl_fragment_lsrepeat(struct igl_context *c, long factor)
@@ -250,23 +192,11 @@ void igl_fragment_resetls(struct igl_context *c, long on)
     w->st.ls_phase = 0;
 }
 
-Boolean getresetls(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getresetls");
-    return w ? w->st.resetls : 1;
-}
-
 void igl_fragment_lsbackup(struct igl_context *c, long on)
 {
     struct igl_window *w = igl_window_for(c, "lsbackup");
     if (w)
         w->st.lsbackup = on != 0;
-}
-
-Boolean getlsbackup(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getlsbackup");
-    return w ? w->st.lsbackup : 0;
 }
 
 void igl_fragment_pntsize(struct igl_context *c, long n)
@@ -299,57 +229,6 @@ void igl_fragment_afunction(struct igl_context *c, long ref, long func)
     w->st.aref = ref < 0 ? 0 : ref > 255 ? 255 : (int)ref;
 }
 
-long getlsrepeat(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getlsrepeat");
-    return w ? w->st.lsrepeat : 1;
-}
-
-/* ---- patterns ------------------------------------------------------------ */
-
-void defpattern(short n, short size, const unsigned short mask[])
-{
-    struct igl_context *c = igl_context();
-    size_t words;
-    unsigned short *rows;
-    if (n <= 0) {
-        igl_warn(c, "defpattern", "index %d: 0 is the solid pattern and "
-                 "cannot be redefined; indices are 1..32767 (ignored)", n);
-        return;
-    }
-    if (size != PATTERN_16 && size != PATTERN_32 && size != PATTERN_64) {
-        igl_warn(c, "defpattern", "size %d is not 16, 32 or 64 (ignored)",
-                 size);
-        return;
-    }
-    if (!mask) {
-        igl_warn(c, "defpattern", "no mask given (ignored)");
-        return;
-    }
-    if ((size_t)n >= c->patterns_cap) {
-        size_t old = c->patterns_cap;
-        void *grown = igl_grow(c->patterns, &c->patterns_cap, (size_t)n + 1,
-                               sizeof *c->patterns);
-        if (!grown) {
-            igl_warn(c, "defpattern", "out of memory (ignored)");
-            return;
-        }
-        c->patterns = grown;
-        memset(c->patterns + old, 0,
-               (c->patterns_cap - old) * sizeof *c->patterns);
-    }
-    words = (size_t)size * (size_t)size / 16;
-    rows = malloc(words * sizeof *rows);
-    if (!rows) {
-        igl_warn(c, "defpattern", "out of memory (ignored)");
-        return;
-    }
-    memcpy(rows, mask, words * sizeof *rows);
-    free(c->patterns[n].rows);
-    c->patterns[n].rows = rows;
-    c->patterns[n].size = size;
-}
-
 void igl_fragment_pattern(struct igl_context *c, long n)
 {
     struct igl_window *w = igl_window_for(c, "setpattern");
@@ -365,48 +244,6 @@ void igl_fragment_pattern(struct igl_context *c, long n)
         n = 0;
     }
     w->st.pattern = n;
-}
-
-long getpattern(void)
-{
-    struct igl_window *w = igl_window_for(igl_context(), "getpattern");
-    return w ? w->st.pattern : 0;
-}
-
-/* ---- smoothing ----------------------------------------------------------- */
-
-/* The IRIS-4D/70G draws no antialiased points, lines or polygons (the GT
- * and later graphics did): the calls are accepted, their modes kept, one
- * warning says so, and getgdesc reports 0 for them. */
-static struct igl_state *not_on_70g(const char *call, long mode)
-{
-    struct igl_context *c = igl_context();
-    struct igl_window *w = igl_window_for(c, call);
-    if (w && mode != 0)
-        igl_warn(c, call, "antialiasing is not on the IRIS-4D/70G "
-                 "(getgdesc reports 0; drawn unsmoothed)");
-    return w ? &w->st : NULL;
-}
-
-void linesmooth(unsigned long mode)
-{
-    struct igl_state *st = not_on_70g("linesmooth", (long)(mode & 0x7));
-    if (st)
-        st->linesmooth = (int)(mode & 0x7);
-}
-
-void pntsmooth(unsigned long mode)
-{
-    struct igl_state *st = not_on_70g("pntsmooth", (long)(mode & 0x3));
-    if (st)
-        st->pntsmooth = (int)(mode & 0x3);
-}
-
-void polysmooth(long mode)
-{
-    struct igl_state *st = not_on_70g("polysmooth", mode);
-    if (st)
-        st->polysmooth = (int)mode;
 }
 
 /* ---- what the IRIS-4D/70G had ---------------------------------------------- */

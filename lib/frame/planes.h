@@ -20,6 +20,12 @@ int igl_planes_kind(int drawmode);
  * window, or any window drawing into a system plane). */
 int igl_planes_index(const struct igl_window *w);
 
+/* The mask of a value of planes bitplanes (the low planes bits). */
+static inline uint32_t igl_planes_mask(int planes)
+{
+    return planes >= 32 ? 0xffffffffu : ((uint32_t)1 << planes) - 1;
+}
+
 /* Bitplanes the window has in a drawing mode (getplanes). */
 int igl_planes_count(const struct igl_context *c, const struct igl_window *w,
                      int drawmode);

@@ -28,7 +28,6 @@
 #include "route.h"
 
 #include "matrix.h"
-#include "ops.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -520,16 +519,3 @@ void igl_select_passthrough(struct igl_context *c, long token)
     put(s, IRISGL_FB_PASSTHROUGH);
     put(s, token);
 }
-
-/* ---- entry points (recorded) ------------------------------------------- */
-
-static void name_op(enum igl_opcode code, int nargs, long arg)
-{
-    igl_submit_ints(code, nargs, &arg, NULL, 0);
-}
-
-void initnames(void) { name_op(IGL_OP_INITNAMES, 0, 0); }
-void loadname(short name) { name_op(IGL_OP_LOADNAME, 1, name); }
-void pushname(short name) { name_op(IGL_OP_PUSHNAME, 1, name); }
-void popname(void) { name_op(IGL_OP_POPNAME, 0, 0); }
-void passthrough(short token) { name_op(IGL_OP_PASSTHROUGH, 1, token); }
