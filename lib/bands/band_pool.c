@@ -48,7 +48,7 @@ static void before_fork(void)
     if (!tl)
         return;
     pthread_mutex_lock(&tl->lock);
-    wait_idle_locked(tl, &tl->c->raster_work);
+    wait_idle_locked(tl, &tl->c->work.raster);
 }
 
 static void after_fork_parent(void)
@@ -74,12 +74,12 @@ static void after_fork_child(void)
 
 struct igl_bands *igl_bands_get(struct igl_context *c)
 {
-    struct igl_bands *tl = c->bands;
+    struct igl_bands *tl = c->work.bands;
     long n;
-    if (tl || c->bands_failed)
+    if (tl || c->work.bands_failed)
         return tl;
     if (!(tl = calloc(1, sizeof *tl))) {
-        c->bands_failed = 1;
+        c->work.bands_failed = 1;
         return NULL;
     }
     tl->c = c;
@@ -97,7 +97,7 @@ struct igl_bands *igl_bands_get(struct igl_context *c)
         fork_bands = tl;
         pthread_atfork(before_fork, after_fork_parent, after_fork_child);
     }
-    c->bands = tl;
+    c->work.bands = tl;
     return tl;
 }
 
@@ -207,7 +207,7 @@ void igl_bands_submit(struct igl_context *c, struct igl_bands *tl)
     if (!b->ncmds)
         return;
     pthread_mutex_lock(&tl->lock);
-    wait_idle_locked(tl, &c->raster_work);
+    wait_idle_locked(tl, &c->work.raster);
     start_workers(tl);
     tl->running = b;
     tl->next_band = 0;
@@ -222,25 +222,25 @@ void igl_bands_submit(struct igl_context *c, struct igl_bands *tl)
 
 void igl_bands_sync(struct igl_context *c)
 {
-    struct igl_bands *tl = c->bands;
+    struct igl_bands *tl = c->work.bands;
     /* inside: a signal handler interrupted this thread in the middle of
      * recording; the frame it writes goes without the batch. */
     if (!tl || tl->threads <= 1 || tl->inside)
         return;
     tl->inside = 1;
     pthread_mutex_lock(&tl->lock);
-    wait_idle_locked(tl, &c->raster_work);
+    wait_idle_locked(tl, &c->work.raster);
     pthread_mutex_unlock(&tl->lock);
     /* A little work (a readback after each primitive, text) costs less
      * drawn here than handed over and waited for. */
     if (igl_batch_small(tl->rec)) {
         for (size_t band = 0; band < tl->rec->nbands; band++)
-            igl_batch_draw_band(tl->rec, band, &c->raster_work);
+            igl_batch_draw_band(tl->rec, band, &c->work.raster);
         igl_batch_clear(tl->rec);
     } else {
         igl_bands_submit(c, tl);
         pthread_mutex_lock(&tl->lock);
-        wait_idle_locked(tl, &c->raster_work);
+        wait_idle_locked(tl, &c->work.raster);
         pthread_mutex_unlock(&tl->lock);
     }
     tl->inside = 0;

@@ -180,7 +180,7 @@ static void after_record(struct igl_context *c, struct igl_bands *tl)
 
 static void leave(struct igl_context *c)
 {
-    c->bands->inside = 0;
+    c->work.bands->inside = 0;
 }
 
 /* The recording batch, ready for a command on t; NULL when threads are
@@ -264,7 +264,7 @@ void igl_bands_polygon(struct igl_context *c,
                 PRIMITIVE_WORK + ((double)xmax - xmin) *
                 ((double)ymax - ymin) / (IGL_SUBPIXEL_ONE * IGL_SUBPIXEL_ONE)) < 0)
         goto failed;
-    after_record(c, c->bands);
+    after_record(c, c->work.bands);
     return;
 failed:
     record_failed(c, b, used, 0);
@@ -311,7 +311,7 @@ void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
     if (add_cmd(b, CMD_LINE, state, data, b0, b1,
                 PRIMITIVE_WORK + (hi - lo) * margin) < 0)
         goto failed;
-    after_record(c, c->bands);
+    after_record(c, c->work.bands);
     return;
 failed:
     record_failed(c, b, used, 0);
@@ -343,7 +343,7 @@ void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
     pt->z = z;
     if (add_cmd(b, CMD_POINT, state, data, b0, b1, PRIMITIVE_WORK) < 0)
         goto failed;
-    after_record(c, c->bands);
+    after_record(c, c->work.bands);
     return;
 failed:
     record_failed(c, b, used, 0);
@@ -376,7 +376,7 @@ void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
     if (add_cmd(b, CMD_FILL, state, data, b0, b1,
                 PRIMITIVE_WORK * (double)(b1 - b0 + 1)) < 0)
         goto failed;
-    after_record(c, c->bands);
+    after_record(c, c->work.bands);
     return;
 failed:
     record_failed(c, b, used, 0);

@@ -16,6 +16,9 @@
 
 #include "clip.h"
 #include "base.h"
+#include "assembly.h"
+#include "fragment_tables.h"
+#include "pixmode.h"
 #include "input.h"
 #include "irisgl.h"
 #include "menu.h"
@@ -103,42 +106,6 @@ struct igl_matrices {
     float normal_matrix[3][3];          /* inverse transpose of MV's 3x3 */
 };
 
-/* A vertex after the vertex stage: clip position, its colours and the
- * eye-space position lighting needs.  front/back are lit colours (back
- * only matters with two-sided lighting). */
-struct igl_vertex {
-    float clip[4];
-    float front[4];
-    float back[4];
-    float eye[3];
-    int pending_normal;         /* polygon vertex waiting for its normal */
-};
-
-enum igl_primitive {
-    IGL_PRIM_NONE,
-    IGL_PRIM_POLYGON,           /* bgnpolygon */
-    IGL_PRIM_OLDPOLYGON,        /* pmv .. pclos */
-    IGL_PRIM_TMESH,
-    IGL_PRIM_QSTRIP,
-    IGL_PRIM_LINE,
-    IGL_PRIM_CLOSEDLINE,
-    IGL_PRIM_POINT
-};
-
-/* Vertices being assembled into the current primitive. */
-struct igl_assembly {
-    enum igl_primitive prim;
-    const char *begun_by;       /* the call that opened it, for warnings */
-    struct igl_vertex *verts;   /* polygon vertices, or strip registers */
-    long count;
-    size_t cap;
-    long emitted;               /* strips: vertices seen so far */
-    int tmesh_parity;           /* orientation of the next mesh triangle */
-    int normal_since_vertex;    /* a normal came after the last vertex */
-    long pending_from;          /* vertices before this one are all lit */
-    struct igl_vertex line_first, line_prev;
-};
-
 /* The lighting equation's per-light terms with the material folded in,
  * rebuilt whenever a definition, a binding or the material changes. */
 struct igl_light_term {
@@ -187,21 +154,6 @@ struct igl_charpos {
     long x, y;
     double z;
     int undefined;
-};
-
-/* pixmode(3G) and rectzoom(3G) state, all zero by default (pixel.c
- * reads size 0 as 32 and zoom 0 as 1). */
-struct igl_pixmode {
-    int shift;                  /* PM_SHIFT: left on write, right on read */
-    int expand;                 /* PM_EXPAND: 1-bit data to c0/c1 */
-    uint32_t c0, c1;            /* PM_C0, PM_C1 */
-    int32_t add24;              /* PM_ADD24 */
-    int size;                   /* PM_SIZE: bits per pixel in memory */
-    long offset, stride;        /* PM_OFFSET, PM_STRIDE, in pixels */
-    int ttob, rtol;             /* PM_TTOB, PM_RTOL */
-    int zdata;                  /* PM_ZDATA: writes carry z values */
-    float zoom_x, zoom_y;       /* rectzoom */
-    int zdraw;                  /* zdraw(TRUE) */
 };
 
 /* What pushattributes saves: the state pushattributes(3G) lists that
@@ -429,23 +381,12 @@ struct igl_context {
     size_t fonts_cap;
     short colormap[IGL_COLORMAP_SIZE][3];
 
-    /* colour-map tools (cmap.c), line style and pattern tables
-     * (fragment.c) */
+    /* colour-map tools (cmap.c) */
     int multimap;                       /* in effect: 16 maps of 256 */
     int current_map;                    /* setmap */
     short plane_map[IGL_PLANE_KINDS][IGL_PLANE_MAP_SIZE][3];
     unsigned char gamma[3][256];        /* gammaramp, applied on output */
     int gamma_set;                      /* not the identity */
-    struct igl_linestyle_def {          /* deflinestyle table */
-        unsigned short bits;
-        int defined;
-    } *linestyles;
-    size_t linestyles_cap;
-    struct igl_pattern_def {            /* defpattern table */
-        unsigned short *rows;           /* size rows of size/16 shorts */
-        int size;                       /* 16, 32, 64; 0 = undefined */
-    } *patterns;
-    size_t patterns_cap;
 
     struct igl_object *objects;
     long nobjects;
@@ -500,14 +441,10 @@ struct igl_context {
     size_t bases_cap;
     struct igl_nurbs *nurbs;
 
-    /* storage reused by the pipeline (no per-polygon malloc) */
-    void *scratch[4];
-    size_t scratch_size[4];
-    struct igl_clip_work clip_work;
-    struct igl_raster_work raster_work;
-    /* parallel rasterization (bands.c, band_pool.c); NULL until used */
-    struct igl_bands *bands;
-    int bands_failed;
+    /* the pipeline's reused work areas and the bands (route.h) */
+    struct igl_route_work work;
+    /* the line style and pattern tables (fragment_tables.h) */
+    struct igl_fragment_tables fragment;
 
     /* ---- the textport (textport.c) ---------------------------------- */
     struct igl_textport {
@@ -559,10 +496,11 @@ void igl_warnings_forget(struct igl_context *c);
  * a request the buffer already holds costs igl_grow's one test. */
 static inline void *igl_scratch(struct igl_context *c, int slot, size_t size)
 {
-    void *p = igl_grow(c->scratch[slot], &c->scratch_size[slot], size, 1);
+    void *p = igl_grow(c->work.scratch[slot], &c->work.scratch_size[slot],
+                       size, 1);
 
     if (p)
-        c->scratch[slot] = p;
+        c->work.scratch[slot] = p;
     return p;
 }
 

@@ -24,10 +24,10 @@
 static const unsigned short *pattern_rows(const struct igl_context *c,
                                           long n, int *size)
 {
-    if (n <= 0 || (size_t)n >= c->patterns_cap || !c->patterns[n].size)
+    if (n <= 0 || (size_t)n >= c->fragment.patterns_cap || !c->fragment.patterns[n].size)
         return NULL;
-    *size = c->patterns[n].size;
-    return c->patterns[n].rows;
+    *size = c->fragment.patterns[n].size;
+    return c->fragment.patterns[n].rows;
 }
 
 void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
@@ -60,9 +60,9 @@ void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
     m->aref = st->aref;
     if (polygon)
         m->pattern = pattern_rows(c, st->pattern, &m->pattern_size);
-    if (st->linestyle != 0 && (size_t)st->linestyle < c->linestyles_cap &&
-        c->linestyles[st->linestyle].defined) {
-        m->linestyle = c->linestyles[st->linestyle].bits;
+    if (st->linestyle != 0 && (size_t)st->linestyle < c->fragment.linestyles_cap &&
+        c->fragment.linestyles[st->linestyle].defined) {
+        m->linestyle = c->fragment.linestyles[st->linestyle].bits;
         m->lsrepeat = st->lsrepeat;
     }
 }
@@ -160,8 +160,8 @@ void igl_fragment_linestyle(struct igl_context *c, long n)
     struct igl_window *w = igl_window_for(c, "setlinestyle");
     if (!w)
         return;
-    if (n != 0 && (n < 0 || (size_t)n >= c->linestyles_cap ||
-                   !c->linestyles[n].defined)) {
+    if (n != 0 && (n < 0 || (size_t)n >= c->fragment.linestyles_cap ||
+                   !c->fragment.linestyles[n].defined)) {
         igl_warn(c, "setlinestyle", "line style %ld is not defined (ignored)",
                  n);
         return;
@@ -237,8 +237,8 @@ void igl_fragment_pattern(struct igl_context *c, long n)
     /* setpattern(3G): "If you specify an undefined pattern, the default
      * pattern is selected" -- pattern 0, solid.  One warning says so, as
      * the program most likely meant another pattern. */
-    if (n != 0 && (n < 0 || (size_t)n >= c->patterns_cap ||
-                   !c->patterns[n].size)) {
+    if (n != 0 && (n < 0 || (size_t)n >= c->fragment.patterns_cap ||
+                   !c->fragment.patterns[n].size)) {
         igl_warn(c, "setpattern", "pattern %ld is not defined; pattern 0 "
                  "(solid) selected", n);
         n = 0;

@@ -46,20 +46,20 @@ void deflinestyle(short n, Linestyle ls)
                  "cannot be redefined; indices are 1..32767 (ignored)", n);
         return;
     }
-    if ((size_t)n >= c->linestyles_cap) {
-        size_t old = c->linestyles_cap;
-        void *grown = igl_grow(c->linestyles, &c->linestyles_cap,
-                               (size_t)n + 1, sizeof *c->linestyles);
+    if ((size_t)n >= c->fragment.linestyles_cap) {
+        size_t old = c->fragment.linestyles_cap;
+        void *grown = igl_grow(c->fragment.linestyles, &c->fragment.linestyles_cap,
+                               (size_t)n + 1, sizeof *c->fragment.linestyles);
         if (!grown) {
             igl_warn(c, "deflinestyle", "out of memory (ignored)");
             return;
         }
-        c->linestyles = grown;
-        memset(c->linestyles + old, 0,
-               (c->linestyles_cap - old) * sizeof *c->linestyles);
+        c->fragment.linestyles = grown;
+        memset(c->fragment.linestyles + old, 0,
+               (c->fragment.linestyles_cap - old) * sizeof *c->fragment.linestyles);
     }
-    c->linestyles[n].bits = ls;
-    c->linestyles[n].defined = 1;
+    c->fragment.linestyles[n].bits = ls;
+    c->fragment.linestyles[n].defined = 1;
 }
 
 long getlstyle(void)
@@ -107,17 +107,17 @@ void defpattern(short n, short size, const unsigned short mask[])
         igl_warn(c, "defpattern", "no mask given (ignored)");
         return;
     }
-    if ((size_t)n >= c->patterns_cap) {
-        size_t old = c->patterns_cap;
-        void *grown = igl_grow(c->patterns, &c->patterns_cap, (size_t)n + 1,
-                               sizeof *c->patterns);
+    if ((size_t)n >= c->fragment.patterns_cap) {
+        size_t old = c->fragment.patterns_cap;
+        void *grown = igl_grow(c->fragment.patterns, &c->fragment.patterns_cap, (size_t)n + 1,
+                               sizeof *c->fragment.patterns);
         if (!grown) {
             igl_warn(c, "defpattern", "out of memory (ignored)");
             return;
         }
-        c->patterns = grown;
-        memset(c->patterns + old, 0,
-               (c->patterns_cap - old) * sizeof *c->patterns);
+        c->fragment.patterns = grown;
+        memset(c->fragment.patterns + old, 0,
+               (c->fragment.patterns_cap - old) * sizeof *c->fragment.patterns);
     }
     words = (size_t)size * (size_t)size / 16;
     rows = malloc(words * sizeof *rows);
@@ -126,9 +126,9 @@ void defpattern(short n, short size, const unsigned short mask[])
         return;
     }
     memcpy(rows, mask, words * sizeof *rows);
-    free(c->patterns[n].rows);
-    c->patterns[n].rows = rows;
-    c->patterns[n].size = size;
+    free(c->fragment.patterns[n].rows);
+    c->fragment.patterns[n].rows = rows;
+    c->fragment.patterns[n].size = size;
 }
 
 long getpattern(void)

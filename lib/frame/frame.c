@@ -105,7 +105,7 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
      * writes and text, which do not go through a sink, stop here. */
     if (c->route.sink)
         return 0;
-    t->work = &c->raster_work;
+    t->work = &c->work.raster;
     if (kind >= 0) {
         /* A system plane: one buffer, no z; nothing when it has no planes
          * (overlay(0), underlay(0)), nor in CURSORDRAW, where "only

@@ -65,7 +65,7 @@ static const struct igl_clip_vertex *clip_vertices(struct igl_context *c,
         if (twoside)
             memcpy(cv[i].a + 4, v[i].back, sizeof v[i].back);
     }
-    return igl_clip_polygon(&c->clip_work, cv, n, twoside ? 8 : 4, m);
+    return igl_clip_polygon(&c->work.clip, cv, n, twoside ? 8 : 4, m);
 }
 
 /* Clips, projects, snaps, culls and routes one polygon.  flat is the

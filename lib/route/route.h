@@ -7,7 +7,7 @@
  * otherwise the draw sink, draw_sink.c), not per primitive.  Also the
  * route's state as the context embeds it: the selection modes, the name
  * stack, picksize, gethitcode's bits, bbox2's culling flag and gentag's
- * counter.
+ * counter; and the work areas the pipeline reuses.
  *
  * This header does not include context.h (context.h embeds struct
  * igl_route), so it names the context and window types only.
@@ -15,12 +15,16 @@
 #ifndef IGL_ROUTE_H
 #define IGL_ROUTE_H
 
+#include <stddef.h>
+
+#include "clip.h"
 #include "irisgl.h"
 #include "raster.h"
 
 struct igl_context;
 struct igl_window;
 struct igl_select;
+struct igl_bands;
 
 /* A sink: what becomes of a primitive that survived clipping, in window
  * coordinates.  The mode m is the fragment mode the primitive is drawn
@@ -59,6 +63,18 @@ struct igl_route {
     long hitcode;                       /* gethitcode's clipping bits */
     int bbox_culled;                    /* bbox2 ended the object's replay */
     Tag next_gentag;                    /* gentag's running counter */
+};
+
+/* The work areas the route's stages reuse from one primitive to the
+ * next (no allocation per polygon), and the bands (bands.h), NULL until
+ * first used (the context embeds them as c->work). */
+struct igl_route_work {
+    void *scratch[4];                   /* igl_scratch's slots */
+    size_t scratch_size[4];
+    struct igl_clip_work clip;          /* the clipper's */
+    struct igl_raster_work raster;      /* the rasterizer's, this thread */
+    struct igl_bands *bands;
+    int bands_failed;                   /* their set-up ran out of memory */
 };
 
 /* The sink primitives go to now. */
