@@ -89,7 +89,7 @@ void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
     int32_t *X, *Y;
     double *Z, area, planes[IGL_USER_CLIP_PLANES][4];
     float (*col)[4];
-    int back, np = igl_prim_user_planes(st, planes);
+    int back, np = igl_prim_user_planes(c, st, planes);
 
     if (n < least || np < 0)
         return;
@@ -202,7 +202,7 @@ void igl_prim_emit_line(struct igl_context *c, struct igl_window *w,
         return;
     {
         double planes[IGL_USER_CLIP_PLANES][4];
-        int np = igl_prim_user_planes(st, planes);
+        int np = igl_prim_user_planes(c, st, planes);
         if (np < 0 || (np && !igl_prim_user_clip_line(planes, np, &ca, &cb, 4)))
             return;
     }
@@ -241,7 +241,7 @@ void igl_prim_emit_point(struct igl_context *c, struct igl_window *w,
         return;
     {
         double planes[IGL_USER_CLIP_PLANES][4];
-        int np = igl_prim_user_planes(st, planes);
+        int np = igl_prim_user_planes(c, st, planes);
         if (np < 0 || (np && !igl_prim_user_point_kept(planes, np, v->clip)))
             return;
     }

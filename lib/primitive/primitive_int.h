@@ -39,8 +39,9 @@ void igl_prim_emit_point(struct igl_context *c, struct igl_window *w,
 /* ---- primitive_modes.c: user clip planes ---------------------------- */
 
 /* The enabled user clip planes in clip space, in planes; their count, or
- * -1 when the projection cannot be inverted (nothing is drawn). */
-int igl_prim_user_planes(const struct igl_state *st,
+ * -1 when the projection cannot be inverted (nothing is drawn).  The
+ * projection's inverse is kept in c->work while the projection stays. */
+int igl_prim_user_planes(struct igl_context *c, const struct igl_state *st,
                          double planes[IGL_USER_CLIP_PLANES][4]);
 
 /* Whether clip-space point p is on the kept side of every plane. */

@@ -72,10 +72,31 @@ void clipplane(long index, long mode, const float params[])
     }
 }
 
-int igl_prim_user_planes(const struct igl_state *st,
+/* The inverse of the projection the user planes go through, kept while
+ * the projection stays as it is (a polygon's clipping then costs no
+ * inversion); it is the same inverse recomputing would give, as it is
+ * taken again from the same bits whenever any of them differ. */
+static const double (*projection_inverse(struct igl_clip_inverse *ci,
+                                         const struct igl_matrices *m))[4]
+{
+    if (!ci->valid || memcmp(ci->projection, m->projection,
+                             sizeof ci->projection) != 0) {
+        memcpy(ci->projection, m->projection, sizeof ci->projection);
+        ci->invertible = igl_mat4_invert(ci->inverse,
+                                         (const float (*)[4])m->projection)
+                         >= 0;
+        ci->valid = 1;
+    }
+    return ci->invertible ? (const double (*)[4])ci->inverse : NULL;
+}
+
+int igl_prim_user_planes(struct igl_context *c, const struct igl_state *st,
                          double planes[IGL_USER_CLIP_PLANES][4])
 {
-    double inv[4][4];
+    static const double identity[4][4] = {
+        { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, 0, 1 }
+    };
+    const double (*inv)[4];
     int n = 0;
     for (int k = 0; k < IGL_USER_CLIP_PLANES; k++)
         n += st->clipplanes[k].on;
@@ -84,11 +105,8 @@ int igl_prim_user_planes(const struct igl_state *st,
     /* From eye space to clip space: v_eye = v_clip P^-1, so the plane in
      * clip space is P^-1 times the eye-space plane. */
     if (st->m.mode == MSINGLE)
-        memset(inv, 0, sizeof inv);
-    if (st->m.mode == MSINGLE)
-        for (int i = 0; i < 4; i++)
-            inv[i][i] = 1;
-    else if (igl_mat4_invert(inv, (const float (*)[4])st->m.projection) < 0)
+        inv = identity;
+    else if (!(inv = projection_inverse(&c->work.clip_inverse, &st->m)))
         return -1;                      /* nothing can be drawn */
     n = 0;
     for (int k = 0; k < IGL_USER_CLIP_PLANES; k++) {

@@ -65,6 +65,14 @@ struct igl_route {
     Tag next_gentag;                    /* gentag's running counter */
 };
 
+/* The projection's inverse the user clip planes were last taken through
+ * (primitive_modes.c), with the projection it is the inverse of. */
+struct igl_clip_inverse {
+    int valid, invertible;
+    float projection[4][4];
+    double inverse[4][4];
+};
+
 /* The work areas the route's stages reuse from one primitive to the
  * next (no allocation per polygon), and the bands (bands.h), NULL until
  * first used (the context embeds them as c->work). */
@@ -73,6 +81,7 @@ struct igl_route_work {
     size_t scratch_size[4];
     struct igl_clip_work clip;          /* the clipper's */
     struct igl_raster_work raster;      /* the rasterizer's, this thread */
+    struct igl_clip_inverse clip_inverse;
     struct igl_bands *bands;
     int bands_failed;                   /* their set-up ran out of memory */
 };
