@@ -119,7 +119,7 @@ int igl_pool_busy(struct igl_bands *tl);
  * draws; recording goes on in the other batch. */
 void igl_bands_submit(struct igl_context *c, struct igl_bands *tl);
 
-/* ---- band_draw.c --------------------------------------------------------- */
+/* ---- band_draw.c ------------------------------------------------------ */
 
 /* Does the clear f on the rectangle r (inside t's clip) of t. */
 void igl_band_fill_rect(const struct igl_raster_target *t,

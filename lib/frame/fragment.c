@@ -19,15 +19,16 @@
 
 #include "planes.h"
 
-/* ---- the raster mode ------------------------------------------------- */
+/* ---- the raster mode --------------------------------------------------- */
 
 static const unsigned short *pattern_rows(const struct igl_context *c,
                                           long n, int *size)
 {
-    if (n <= 0 || (size_t)n >= c->fragment.patterns_cap || !c->fragment.patterns[n].size)
+    const struct igl_fragment_tables *ft = &c->fragment;
+    if (n <= 0 || (size_t)n >= ft->patterns_cap || !ft->patterns[n].size)
         return NULL;
-    *size = c->fragment.patterns[n].size;
-    return c->fragment.patterns[n].rows;
+    *size = ft->patterns[n].size;
+    return ft->patterns[n].rows;
 }
 
 void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
@@ -60,7 +61,8 @@ void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
     m->aref = st->aref;
     if (polygon)
         m->pattern = pattern_rows(c, st->pattern, &m->pattern_size);
-    if (st->linestyle != 0 && (size_t)st->linestyle < c->fragment.linestyles_cap &&
+    if (st->linestyle != 0 &&
+        (size_t)st->linestyle < c->fragment.linestyles_cap &&
         c->fragment.linestyles[st->linestyle].defined) {
         m->linestyle = c->fragment.linestyles[st->linestyle].bits;
         m->lsrepeat = st->lsrepeat;
@@ -84,7 +86,7 @@ void igl_fragment_state_init(struct igl_state *st)
     igl_planes_mode_reset(st);
 }
 
-/* ---- write masks, logic operations, line styles, patterns ------------- */
+/* ---- write masks, logic operations, line styles, patterns -------------- */
 
 void igl_fragment_writemask(struct igl_context *c, long mask, long call)
 {
@@ -246,7 +248,7 @@ void igl_fragment_pattern(struct igl_context *c, long n)
     w->st.pattern = n;
 }
 
-/* ---- what the IRIS-4D/70G had ---------------------------------------------- */
+/* ---- what the IRIS-4D/70G had ------------------------------------------ */
 
 long igl_fragment_gdesc(long inquiry)
 {

@@ -13,7 +13,7 @@
 
 #include "planes.h"
 
-/* ---- write masks ----------------------------------------------------- */
+/* ---- write masks ------------------------------------------------------- */
 
 void gRGBmask(short *r, short *g, short *b)
 {
@@ -36,30 +36,31 @@ long getwritemask(void)
                   igl_planes_mask(igl_planes_count(c, w, w->st.drawmode)));
 }
 
-/* ---- line styles -------------------------------------------------------- */
+/* ---- line styles ------------------------------------------------------- */
 
 void deflinestyle(short n, Linestyle ls)
 {
     struct igl_context *c = igl_context();
+    struct igl_fragment_tables *ft = &c->fragment;
     if (n <= 0) {
         igl_warn(c, "deflinestyle", "index %d: 0 is the solid style and "
                  "cannot be redefined; indices are 1..32767 (ignored)", n);
         return;
     }
-    if ((size_t)n >= c->fragment.linestyles_cap) {
-        size_t old = c->fragment.linestyles_cap;
-        void *grown = igl_grow(c->fragment.linestyles, &c->fragment.linestyles_cap,
-                               (size_t)n + 1, sizeof *c->fragment.linestyles);
+    if ((size_t)n >= ft->linestyles_cap) {
+        size_t old = ft->linestyles_cap;
+        void *grown = igl_grow(ft->linestyles, &ft->linestyles_cap,
+                               (size_t)n + 1, sizeof *ft->linestyles);
         if (!grown) {
             igl_warn(c, "deflinestyle", "out of memory (ignored)");
             return;
         }
-        c->fragment.linestyles = grown;
-        memset(c->fragment.linestyles + old, 0,
-               (c->fragment.linestyles_cap - old) * sizeof *c->fragment.linestyles);
+        ft->linestyles = grown;
+        memset(ft->linestyles + old, 0,
+               (ft->linestyles_cap - old) * sizeof *ft->linestyles);
     }
-    c->fragment.linestyles[n].bits = ls;
-    c->fragment.linestyles[n].defined = 1;
+    ft->linestyles[n].bits = ls;
+    ft->linestyles[n].defined = 1;
 }
 
 long getlstyle(void)
@@ -86,11 +87,12 @@ long getlsrepeat(void)
     return w ? w->st.lsrepeat : 1;
 }
 
-/* ---- patterns ------------------------------------------------------------ */
+/* ---- patterns ---------------------------------------------------------- */
 
 void defpattern(short n, short size, const unsigned short mask[])
 {
     struct igl_context *c = igl_context();
+    struct igl_fragment_tables *ft = &c->fragment;
     size_t words;
     unsigned short *rows;
     if (n <= 0) {
@@ -107,17 +109,17 @@ void defpattern(short n, short size, const unsigned short mask[])
         igl_warn(c, "defpattern", "no mask given (ignored)");
         return;
     }
-    if ((size_t)n >= c->fragment.patterns_cap) {
-        size_t old = c->fragment.patterns_cap;
-        void *grown = igl_grow(c->fragment.patterns, &c->fragment.patterns_cap, (size_t)n + 1,
-                               sizeof *c->fragment.patterns);
+    if ((size_t)n >= ft->patterns_cap) {
+        size_t old = ft->patterns_cap;
+        void *grown = igl_grow(ft->patterns, &ft->patterns_cap,
+                               (size_t)n + 1, sizeof *ft->patterns);
         if (!grown) {
             igl_warn(c, "defpattern", "out of memory (ignored)");
             return;
         }
-        c->fragment.patterns = grown;
-        memset(c->fragment.patterns + old, 0,
-               (c->fragment.patterns_cap - old) * sizeof *c->fragment.patterns);
+        ft->patterns = grown;
+        memset(ft->patterns + old, 0,
+               (ft->patterns_cap - old) * sizeof *ft->patterns);
     }
     words = (size_t)size * (size_t)size / 16;
     rows = malloc(words * sizeof *rows);
@@ -126,9 +128,9 @@ void defpattern(short n, short size, const unsigned short mask[])
         return;
     }
     memcpy(rows, mask, words * sizeof *rows);
-    free(c->fragment.patterns[n].rows);
-    c->fragment.patterns[n].rows = rows;
-    c->fragment.patterns[n].size = size;
+    free(ft->patterns[n].rows);
+    ft->patterns[n].rows = rows;
+    ft->patterns[n].size = size;
 }
 
 long getpattern(void)
@@ -150,7 +152,7 @@ static struct igl_state *not_on_70g(const char *call, long mode)
     return w ? &w->st : NULL;
 }
 
-/* ---- smoothing ----------------------------------------------------------- */
+/* ---- smoothing --------------------------------------------------------- */
 
 void linesmooth(unsigned long mode)
 {

@@ -53,7 +53,7 @@ struct igl_select {
 #define DEFAULT_PICK_SIZE 10
 
 
-/* ---- hits ------------------------------------------------------------ */
+/* ---- hits -------------------------------------------------------------- */
 
 /* Appends the name stack as one hit, or notes the overflow. */
 static void flush_hit(struct igl_context *c)
@@ -211,7 +211,7 @@ static void select_primitive(struct igl_context *c, struct igl_window *w,
     }
 }
 
-/* ---- the selection sink ---------------------------------------------------- */
+/* ---- the selection sink ------------------------------------------------ */
 
 /* Lines and points reach the sink as floating window positions; they are
  * snapped here as the rasterizer would snap them, so picking and feedback
@@ -258,7 +258,7 @@ static void sink_point(struct igl_context *c, struct igl_window *w,
     select_vertices(c, w, IGL_SEL_POINT, q, &z, cols, 1);
 }
 
-/* ---- hit codes ------------------------------------------------------------ */
+/* ---- hit codes --------------------------------------------------------- */
 
 /* gethitcode(3G): "a cumulative record of clipping plane hits", bit 0
  * left, 1 right, 2 bottom, 3 top, 4 near, 5 far: the clipper's own
@@ -313,8 +313,9 @@ static void begin_mode(struct igl_context *c, const char *call,
     s->size = buffer && size > 0 ? size : 0;
     if (mode == MODE_PICK) {
         long mx = getvaluator(MOUSEX), my = getvaluator(MOUSEY), ox, oy;
-        double dx = c->route.pick_size[0] ? c->route.pick_size[0] : DEFAULT_PICK_SIZE;
-        double dy = c->route.pick_size[1] ? c->route.pick_size[1] : DEFAULT_PICK_SIZE;
+        const short *size = c->route.pick_size;
+        double dx = size[0] ? size[0] : DEFAULT_PICK_SIZE;
+        double dy = size[1] ? size[1] : DEFAULT_PICK_SIZE;
         getorigin(&ox, &oy);
         /* picksize(3G): centred on the cursor, in window pixels. */
         s->pick_box[0] = (double)(mx - ox) - dx / 2;
@@ -400,7 +401,7 @@ long endfeedback(void *buffer)
     return end_mode(igl_context(), "endfeedback", MODE_FEEDBACK);
 }
 
-/* ---- transformed points (xfpt) ------------------------------------------ */
+/* ---- transformed points (xfpt) ----------------------------------------- */
 
 /* xfpt(3G), GL2: "multiplies the specified point by the top matrix on the
  * matrix stack and turns off the clippers and scalers": in feedback mode
@@ -458,13 +459,13 @@ void xfpt4s(Scoord x, Scoord y, Scoord z, Scoord w)
     transform_point("xfpt4s", x, y, z, w);
 }
 
-/* ---- hit codes ------------------------------------------------------------ */
+/* ---- hit codes --------------------------------------------------------- */
 
 /* gethitcode(3G), clearhitcode(3G): the bits note_clip gathers. */
 long gethitcode(void) { return igl_context()->route.hitcode; }
 void clearhitcode(void) { igl_context()->route.hitcode = 0; }
 
-/* ---- the name stack ------------------------------------------------------ */
+/* ---- the name stack ---------------------------------------------------- */
 
 /* The name stack (c->names) outlives the modes, as the calls that
  * change it are recorded in objects and may run at any time. */
