@@ -36,7 +36,7 @@ void igl_prim_emit_line(struct igl_context *c, struct igl_window *w,
 void igl_prim_emit_point(struct igl_context *c, struct igl_window *w,
                          const struct igl_vertex *v);
 
-/* ---- primitive_modes.c: user clip planes ---------------------------- */
+/* ---- user_clip.c: the user clip planes ------------------------------ */
 
 /* The enabled user clip planes in clip space, in planes; their count, or
  * -1 when the projection cannot be inverted (nothing is drawn).  The
