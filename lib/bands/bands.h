@@ -7,9 +7,10 @@
  * exactly the value it gets when drawn at once.  With one thread
  * everything is drawn at once, as before.
  *
- * Whoever touches the framebuffer other than through these calls (reads,
- * pixel writes, text, frame output, swapping, freeing buffers) calls
- * igl_bands_sync first.
+ * Whatever touches the framebuffer other than through these calls (reads,
+ * pixel writes, text, frame output, swapping, freeing buffers) goes
+ * through the framebuffer door (frame.h), which calls igl_bands_sync
+ * first; nothing else calls it.
  */
 #ifndef IGL_TILES_H
 #define IGL_TILES_H
@@ -23,7 +24,7 @@
 int igl_bands_threads(struct igl_context *c);
 void igl_bands_set_threads(struct igl_context *c, int n);
 
-/* The raster stage's calls (raster.h, frame.h), recorded when threads
+/* The raster stage's calls (raster.h) and clears, recorded when threads
  * draw, else drawn at once.  Everything they point to is copied. */
 void igl_bands_polygon(struct igl_context *c,
                        const struct igl_raster_target *t,
