@@ -15,15 +15,19 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "clip.h"
+#include "assembly.h"
 #include "base.h"
+#include "clip.h"
 #include "cmap.h"
+#include "fragment_tables.h"
+#include "pixmode.h"
 #include "input.h"
 #include "irisgl.h"
 #include "light_state.h"
 #include "menu.h"
 #include "output.h"
 #include "raster.h"
+#include "route.h"
 #include "warn.h"
 #include "window.h"
 
@@ -60,42 +64,6 @@ struct igl_matrices {
     float normal_matrix[3][3];          /* inverse transpose of MV's 3x3 */
 };
 
-/* A vertex after the vertex stage: clip position, its colours and the
- * eye-space position lighting needs.  front/back are lit colours (back
- * only matters with two-sided lighting). */
-struct igl_vertex {
-    float clip[4];
-    float front[4];
-    float back[4];
-    float eye[3];
-    int pending_normal;         /* polygon vertex waiting for its normal */
-};
-
-enum igl_primitive {
-    IGL_PRIM_NONE,
-    IGL_PRIM_POLYGON,           /* bgnpolygon */
-    IGL_PRIM_OLDPOLYGON,        /* pmv .. pclos */
-    IGL_PRIM_TMESH,
-    IGL_PRIM_QSTRIP,
-    IGL_PRIM_LINE,
-    IGL_PRIM_CLOSEDLINE,
-    IGL_PRIM_POINT
-};
-
-/* Vertices being assembled into the current primitive. */
-struct igl_assembly {
-    enum igl_primitive prim;
-    const char *begun_by;       /* the call that opened it, for warnings */
-    struct igl_vertex *verts;   /* polygon vertices, or strip registers */
-    long count;
-    size_t cap;
-    long emitted;               /* strips: vertices seen so far */
-    int tmesh_parity;           /* orientation of the next mesh triangle */
-    int normal_since_vertex;    /* a normal came after the last vertex */
-    long pending_from;          /* vertices before this one are all lit */
-    struct igl_vertex line_first, line_prev;
-};
-
 enum igl_last_attribute { IGL_LAST_NORMAL, IGL_LAST_COLOR };
 
 /* The current character position: window pixel coordinates after cmov's
@@ -105,21 +73,6 @@ struct igl_charpos {
     long x, y;
     double z;
     int undefined;
-};
-
-/* pixmode(3G) and rectzoom(3G) state, all zero by default (pixel.c
- * reads size 0 as 32 and zoom 0 as 1). */
-struct igl_pixmode {
-    int shift;                  /* PM_SHIFT: left on write, right on read */
-    int expand;                 /* PM_EXPAND: 1-bit data to c0/c1 */
-    uint32_t c0, c1;            /* PM_C0, PM_C1 */
-    int32_t add24;              /* PM_ADD24 */
-    int size;                   /* PM_SIZE: bits per pixel in memory */
-    long offset, stride;        /* PM_OFFSET, PM_STRIDE, in pixels */
-    int ttob, rtol;             /* PM_TTOB, PM_RTOL */
-    int zdata;                  /* PM_ZDATA: writes carry z values */
-    float zoom_x, zoom_y;       /* rectzoom */
-    int zdraw;                  /* zdraw(TRUE) */
 };
 
 /* What pushattributes saves: the state pushattributes(3G) lists that
@@ -310,18 +263,6 @@ struct igl_context {
     struct igl_curve_bases *bases;      /* NULL until defbasis */
     struct igl_nurbs *nurbs;            /* NULL until a NURBS call */
 
-    /* line style and pattern tables (fragment.c) */
-    struct igl_linestyle_def {          /* deflinestyle table */
-        unsigned short bits;
-        int defined;
-    } *linestyles;
-    size_t linestyles_cap;
-    struct igl_pattern_def {            /* defpattern table */
-        unsigned short *rows;           /* size rows of size/16 shorts */
-        int size;                       /* 16, 32, 64; 0 = undefined */
-    } *patterns;
-    size_t patterns_cap;
-
     struct igl_object *objects;
     long nobjects;
     size_t objects_cap;
@@ -330,27 +271,15 @@ struct igl_context {
     int replay_depth;
     int replay_abandoned;               /* unwinding a runaway callobj */
 
-    /* picking, selection and feedback (select.c); NULL when rendering */
-    struct igl_select *select;
-    struct igl_names {                  /* loadname, pushname, popname */
-        short names[NAMESTACKDEPTH];
-        int depth;
-    } names;
-    short pick_size[2];                 /* picksize; 0 = the default */
-    int bbox_culled;                    /* bbox2 ended the object's replay */
-    Tag next_gentag;
+    /* where primitives go, picking, selection and feedback, the name
+     * stack, hit codes (route.h) */
+    struct igl_route route;
 
-    /* storage reused by the pipeline (no per-polygon malloc) */
-    void *scratch[4];
-    size_t scratch_size[4];
-    struct igl_clip_work clip_work;
-    struct igl_raster_work raster_work;
-    /* parallel rasterization (bands.c, band_pool.c); NULL until used */
-    struct igl_bands *bands;
-    int bands_failed;
+    /* the pipeline's reused work areas and the bands (route.h) */
+    struct igl_route_work work;
+    /* the line style and pattern tables (fragment_tables.h) */
+    struct igl_fragment_tables fragment;
 
-    /* ---- hit codes (select.c) ---------- */
-    long hitcode;                       /* gethitcode's clipping bits */
     /* the 4D's pixel-transfer operations (pixel_xfer.c); NULL until set */
     struct igl_xfer *xfer;
 };
@@ -372,10 +301,11 @@ static inline struct igl_window *igl_window_for(struct igl_context *c,
  * a request the buffer already holds costs igl_grow's one test. */
 static inline void *igl_scratch(struct igl_context *c, int slot, size_t size)
 {
-    void *p = igl_grow(c->scratch[slot], &c->scratch_size[slot], size, 1);
+    void *p = igl_grow(c->work.scratch[slot], &c->work.scratch_size[slot],
+                       size, 1);
 
     if (p)
-        c->scratch[slot] = p;
+        c->work.scratch[slot] = p;
     return p;
 }
 

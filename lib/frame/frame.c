@@ -13,7 +13,6 @@
  */
 #include "frame.h"
 
-#include "select.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -101,10 +100,12 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     int k = 0;
     int kind = igl_planes_kind(w->st.drawmode);
     memset(t, 0, sizeof *t);
-    /* pick, gselect and feedback draw nothing (select.c). */
-    if (igl_select_active(c))
+    /* pick, gselect and feedback draw nothing: while one is on, the
+     * route's sink is not the draw sink (route.h), and clears, pixel
+     * writes and text, which do not go through a sink, stop here. */
+    if (c->route.sink)
         return 0;
-    t->work = &c->raster_work;
+    t->work = &c->work.raster;
     if (kind >= 0) {
         /* A system plane: one buffer, no z; nothing when it has no planes
          * (overlay(0), underlay(0)), nor in CURSORDRAW, where "only
@@ -130,54 +131,38 @@ int igl_frame_target(struct igl_context *c, struct igl_window *w,
     return k > 0 && untiled(w, t);
 }
 
-/* Fills the rectangle [x0, x0+n) x [y0, y1] of a w-wide buffer with one
- * 32-bit value: the first row by hand, the others copied from it, since
- * memcpy moves memory faster than any loop here (clears are a large part
- * of a frame: 1280x1024 colour and z). */
-static void fill_block(uint32_t *buf, int w, int x0, int n, int y0, int y1,
-                       uint32_t v)
+/* ---- the framebuffer door ---------------------------------------------- */
+
+void igl_frame_settle(struct igl_context *c)
 {
-    uint32_t *first = buf + (size_t)y0 * (size_t)w + (size_t)x0;
-    for (int i = 0; i < n; i++)
-        first[i] = v;
-    for (int y = y0 + 1; y <= y1; y++)
-        memcpy(buf + (size_t)y * (size_t)w + (size_t)x0, first,
-               (size_t)n * sizeof *first);
+    igl_bands_sync(c);
 }
 
-/* The same through a write mask (bits in m->keepmask stay as they are)
- * and a pattern (clear(3G)). */
-static void fill_block_masked(uint32_t *buf, int w, int x0, int n, int y0,
-                              int y1, uint32_t v,
-                              const struct igl_raster_mode *m)
+/* A rectangle with its corners in order (a viewport may be given with
+ * right < left or top < bottom). */
+static struct igl_rect ordered(const struct igl_rect *r)
 {
-    uint32_t keep = m->keepmask;
-    for (int y = y0; y <= y1; y++) {
-        uint32_t *row = buf + (size_t)y * (size_t)w + (size_t)x0;
-        for (int i = 0; i < n; i++)
-            if (!m->pattern || igl_raster_pattern_on(m, x0 + i, y))
-                row[i] = (v & ~keep) | (row[i] & keep);
-    }
+    struct igl_rect o;
+    o.left = r->left < r->right ? r->left : r->right;
+    o.right = r->left < r->right ? r->right : r->left;
+    o.bottom = r->bottom < r->top ? r->bottom : r->top;
+    o.top = r->bottom < r->top ? r->top : r->bottom;
+    return o;
 }
 
-void igl_frame_fill_rect(const struct igl_raster_target *t,
-                         const struct igl_rect *r,
-                         const struct igl_frame_fill *f)
+int igl_frame_direct(struct igl_context *c, struct igl_window *w,
+                     struct igl_raster_target *t)
 {
-    int n = r->right - r->left + 1;
-    for (int b = 0; b < 2 && f->do_color; b++) {
-        if (!t->color[b])
-            continue;
-        if (f->masked)
-            fill_block_masked(t->color[b], t->width, r->left, n, r->bottom,
-                              r->top, f->rgba, &f->m);
-        else
-            fill_block(t->color[b], t->width, r->left, n, r->bottom, r->top,
-                       f->rgba);
-    }
-    if (f->do_z)
-        fill_block((uint32_t *)t->z, t->width, r->left, n, r->bottom, r->top,
-                   (uint32_t)f->z);
+    struct igl_rect v = ordered(&w->st.viewport);
+    /* pixel writes and text draw straight into the framebuffer */
+    igl_frame_settle(c);
+    if (!igl_frame_target(c, w, t))
+        return 0;
+    if (t->clip.left < v.left) t->clip.left = v.left;
+    if (t->clip.right > v.right) t->clip.right = v.right;
+    if (t->clip.bottom < v.bottom) t->clip.bottom = v.bottom;
+    if (t->clip.top > v.top) t->clip.top = v.top;
+    return t->clip.left <= t->clip.right && t->clip.bottom <= t->clip.top;
 }
 
 /* Fills the clip rectangle of the draw buffers with rgba (through the
@@ -188,7 +173,7 @@ static void fill_rect(struct igl_context *c, struct igl_window *w,
                       const struct igl_raster_mode *m)
 {
     struct igl_raster_target t;
-    struct igl_frame_fill f;
+    struct igl_band_fill f;
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;
@@ -261,8 +246,9 @@ void igl_frame_czclear(struct igl_context *c, long cval, long zval)
     fill_rect(c, w, 1, rgba, 1, (int32_t)zval, NULL);
 }
 
-void igl_frame_swap(struct igl_window *w)
+void igl_frame_swap(struct igl_context *c, struct igl_window *w)
 {
+    igl_frame_settle(c);
     if (w->config.doublebuffer && w->fb.color[1])
         w->fb.front ^= 1;
 }
@@ -317,7 +303,7 @@ void igl_frame_write(struct igl_context *c, struct igl_window *w, long x1,
 {
     struct igl_raster_target t;
     long n = 0;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     if (!igl_frame_target(c, w, &t))
         return;
     w->dirty = 1;

@@ -3,18 +3,16 @@
  * primitive_modes.c - what the primitive stage does to a primitive
  * beside drawing it: user clip planes (clipplane(3G)), the polygon mode
  * (polymode(3G)) and the screen box (scrbox(3G), getscrbox(3G)); all
- * IRIS-4D calls the GL2 manual does not have.  primitive.c calls these
- * between clipping and the rasterizer.
+ * IRIS-4D calls the GL2 manual does not have.  user_clip.c clips by the
+ * planes these calls define; the draw sink (route/draw_sink.c) outlines
+ * polygons and grows the screen box, as these calls set.
  */
 #include "primitive.h"
 #include "primitive_int.h"
 
 #include <math.h>
-#include <string.h>
 
-#include "fragment.h"
 #include "matrix.h"
-#include "bands.h"
 
 /* ---- user clip planes --------------------------------------------------- */
 
@@ -73,112 +71,6 @@ void clipplane(long index, long mode, const float params[])
     }
 }
 
-int igl_prim_user_planes(const struct igl_state *st,
-                         double planes[IGL_USER_CLIP_PLANES][4])
-{
-    double inv[4][4];
-    int n = 0;
-    for (int k = 0; k < IGL_USER_CLIP_PLANES; k++)
-        n += st->clipplanes[k].on;
-    if (!n)
-        return 0;
-    /* From eye space to clip space: v_eye = v_clip P^-1, so the plane in
-     * clip space is P^-1 times the eye-space plane. */
-    if (st->m.mode == MSINGLE)
-        memset(inv, 0, sizeof inv);
-    if (st->m.mode == MSINGLE)
-        for (int i = 0; i < 4; i++)
-            inv[i][i] = 1;
-    else if (igl_mat4_invert(inv, (const float (*)[4])st->m.projection) < 0)
-        return -1;                      /* nothing can be drawn */
-    n = 0;
-    for (int k = 0; k < IGL_USER_CLIP_PLANES; k++) {
-        const double *e = st->clipplanes[k].plane;
-        if (!st->clipplanes[k].on)
-            continue;
-        for (int i = 0; i < 4; i++)
-            planes[n][i] = inv[i][0] * e[0] + inv[i][1] * e[1] +
-                           inv[i][2] * e[2] + inv[i][3] * e[3];
-        n++;
-    }
-    return n;
-}
-
-static double distance(const double pl[4], const float p[4])
-{
-    return pl[0] * p[0] + pl[1] * p[1] + pl[2] * p[2] + pl[3] * p[3];
-}
-
-int igl_prim_user_point_kept(const double planes[][4], int np,
-                             const float p[4])
-{
-    for (int k = 0; k < np; k++)
-        if (!(distance(planes[k], p) >= 0))
-            return 0;
-    return 1;
-}
-
-static void lerp_vertex(struct igl_clip_vertex *out,
-                        const struct igl_clip_vertex *a,
-                        const struct igl_clip_vertex *b, double t, int nattr)
-{
-    for (int i = 0; i < 4; i++)
-        out->p[i] = (float)(a->p[i] + t * (b->p[i] - a->p[i]));
-    for (int i = 0; i < nattr; i++)
-        out->a[i] = (float)(a->a[i] + t * (b->a[i] - a->a[i]));
-}
-
-/* Scratch slots beside primitive.c's two. */
-enum { SLOT_USER_A = 2, SLOT_USER_B = 3 };
-
-const struct igl_clip_vertex *
-igl_prim_user_clip_polygon(struct igl_context *c, const double planes[][4],
-                           int np, const struct igl_clip_vertex *in, long n,
-                           int nattr, long *nout)
-{
-    for (int k = 0; k < np && n > 0; k++) {
-        /* Sutherland-Hodgman: each edge adds at most two vertices. */
-        struct igl_clip_vertex *out =
-            igl_scratch(c, k % 2 ? SLOT_USER_B : SLOT_USER_A,
-                        (size_t)(2 * n) * sizeof *out);
-        long m = 0;
-        if (!out)
-            return NULL;
-        for (long i = 0; i < n; i++) {
-            const struct igl_clip_vertex *a = &in[(i + n - 1) % n], *b = &in[i];
-            double da = distance(planes[k], a->p), db = distance(planes[k], b->p);
-            if ((da >= 0) != (db >= 0))
-                lerp_vertex(&out[m++], a, b, da / (da - db), nattr);
-            if (db >= 0)
-                out[m++] = *b;
-        }
-        in = out;
-        n = m;
-    }
-    *nout = n;
-    return in;
-}
-
-int igl_prim_user_clip_line(const double planes[][4], int np,
-                            struct igl_clip_vertex *a,
-                            struct igl_clip_vertex *b, int nattr)
-{
-    for (int k = 0; k < np; k++) {
-        double da = distance(planes[k], a->p), db = distance(planes[k], b->p);
-        struct igl_clip_vertex cut;
-        if (!(da >= 0) && !(db >= 0))
-            return 0;
-        if (da >= 0 && db >= 0)
-            continue;
-        lerp_vertex(&cut, a, b, da / (da - db), nattr);
-        if (da < 0)
-            *a = cut;
-        else
-            *b = cut;
-    }
-    return 1;
-}
-
 /* ---- polymode ------------------------------------------------------------ */
 
 /* polymode(3G) (IRIS-4D): PYM_FILL fills polygons, PYM_LINE and
@@ -196,41 +88,6 @@ void igl_prim_polymode(struct igl_context *c, long mode)
         return;
     }
     w->st.polymode = (int)mode;
-}
-
-int igl_prim_polymode_fills(const struct igl_state *st)
-{
-    return st->polymode == 0 || st->polymode == PYM_FILL;
-}
-
-void igl_prim_outline(struct igl_context *c, struct igl_window *w,
-                      const struct igl_raster_target *t,
-                      const struct igl_raster_mode *fill,
-                      const struct igl_raster_polygon *p)
-{
-    const struct igl_state *st = &w->st;
-    struct igl_raster_mode m;
-    igl_fragment_mode(c, w, &m, 0, 0);
-    m.flat = fill->flat;
-    memcpy(m.flat_color, fill->flat_color, sizeof m.flat_color);
-    for (int i = 0; i < p->n; i++) {
-        int j = (i + 1) % p->n;
-        /* X, Y are 1/256 pixel with pixel i's centre at i + 0.5. */
-        float a[2] = { p->X[i] / 256.0f, p->Y[i] / 256.0f };
-        float b[2] = { p->X[j] / 256.0f, p->Y[j] / 256.0f };
-        if (st->polymode == PYM_POINT) {
-            /* pntsize(3G)'s n x n square, as emit_point draws it */
-            for (int dy = 0; dy < st->pntsize; dy++)
-                for (int dx = 0; dx < st->pntsize; dx++) {
-                    float q[2] = { a[0] + (float)(dx - (st->pntsize - 1) / 2),
-                                   a[1] + (float)(dy - (st->pntsize - 1) / 2) };
-                    igl_bands_point(c, t, &m, q, p->z[i], p->color[i]);
-                }
-            continue;
-        }
-        igl_bands_line(c, t, &m, a, p->z[i], p->color[i], b, p->z[j],
-                       p->color[j], st->linewidth);
-    }
 }
 
 /* ---- the screen box -------------------------------------------------------- */
@@ -266,35 +123,4 @@ void (getscrbox)(long *left, long *right, long *bottom, long *top)
     for (int k = 0; k < 4; k++)
         if (out[k])
             *out[k] = box[k];
-}
-
-/* Grows the box by the pixels x0..x1, y0..y1 (window pixel coordinates,
- * pixel i spanning [i, i+1)). */
-void igl_prim_scrbox_note(struct igl_window *w, double x0, double x1,
-                          double y0, double y1)
-{
-    struct igl_state *st = &w->st;
-    double lo[2] = { fmin(x0, x1), fmin(y0, y1) };
-    double hi[2] = { fmax(x0, x1), fmax(y0, y1) };
-    double size[2] = { w->fb.width - 1, w->fb.height - 1 };
-    long b[4];
-    if (!st->scrbox_mode)
-        return;
-    for (int k = 0; k < 2; k++) {
-        if (!(hi[k] >= 0) || !(lo[k] < size[k] + 1))
-            return;                     /* off the window (or NaN) */
-        b[2 * k] = (long)floor(fmax(lo[k], 0));
-        b[2 * k + 1] = (long)floor(fmin(hi[k], size[k]));
-    }
-    if (!st->scrbox_set) {
-        memcpy(st->scrbox, b, sizeof b);
-        st->scrbox_set = 1;
-        return;
-    }
-    for (int k = 0; k < 2; k++) {
-        if (b[2 * k] < st->scrbox[2 * k])
-            st->scrbox[2 * k] = b[2 * k];
-        if (b[2 * k + 1] > st->scrbox[2 * k + 1])
-            st->scrbox[2 * k + 1] = b[2 * k + 1];
-    }
 }

@@ -2,7 +2,7 @@
 /*
  * vertex_calls.c - the vertex stage's immediate calls: the matrix
  * inversion utilities (gl_invertmat, gl_invert4d), the depth-range
- * queries (lgetdepth, getdepth), zbsize and pupcolor.  They read or set
+ * queries (lgetdepth, getdepth) and zbsize.  They read or set
  * one window's drawing state now and are never recorded; they live
  * apart from matrix.c, state.c and color.c, whose handlers the
  * display-list replay calls.
@@ -84,25 +84,4 @@ void zbsize(long planes)
     if (planes != 24)
         igl_warn(igl_context(), "zbsize", "the IRIS-4D/70G z-buffer has 24 "
                  "bits, not %ld (kept 24)", planes);
-}
-
-/* ---- the pop-up planes' colour ---------------------------------------- */
-
-/* pupcolor(3G) (GL2): the colour drawing into the pop-up planes uses,
- * 1 to 3 (PUP_COLOR, PUP_BLACK, PUP_WHITE).  That is PUPDRAW's own
- * colour (drawmode keeps one per mode), set without leaving the current
- * mode.  Immediate only, as the page says: never recorded. */
-void pupcolor(long c)
-{
-    struct igl_context *ctx = igl_context();
-    struct igl_window *w = igl_window_for(ctx, "pupcolor");
-    long mode;
-    if (!w)
-        return;
-    mode = w->st.drawmode;
-    if (mode != PUPDRAW)
-        drawmode(PUPDRAW);
-    igl_color_index(ctx, c);
-    if (mode != PUPDRAW)
-        drawmode(mode);
 }

@@ -13,7 +13,6 @@
  */
 #include <stdio.h>
 
-#include "bands.h"
 #include "context.h"
 #include "fragment.h"
 #include "frame.h"
@@ -62,7 +61,7 @@ void gconfig(void)
     struct igl_window *w = igl_window_for(c, "gconfig");
     if (!w || igl_refused_in_handler(c, "gconfig"))
         return;
-    igl_bands_sync(c);          /* buffers may be freed */
+    igl_frame_settle(c);          /* buffers may be freed */
     if (w->pending.doublebuffer != w->config.doublebuffer &&
         igl_frame_alloc(&w->fb, w->fb.width, w->fb.height,
                         w->pending.doublebuffer) < 0) {
@@ -103,8 +102,7 @@ void swapbuffers(void)
     /* swapbuffers(3G): ignored in single-buffer mode. */
     if (!w || !w->config.doublebuffer)
         return;
-    igl_bands_sync(c);
-    igl_frame_swap(w);
+    igl_frame_swap(c, w);
     igl_output_swapped(c, w);
     igl_pace_swapped(c, w);     /* IRISGL_FRAMES, IRISGL_SECONDS */
 }
@@ -175,7 +173,7 @@ long gversion(char v[12])
 void gflush(void)
 {
     struct igl_context *c = igl_context();
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     igl_pace_boundary(c, NULL, "gflush");
     igl_pace_poll(c);           /* IRISGL_SECONDS, when no frame ended */
 }
@@ -183,7 +181,7 @@ void gflush(void)
 void finish(void)
 {
     struct igl_context *c = igl_context();
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     igl_pace_boundary(c, NULL, "finish");
     igl_pace_poll(c);
 }
@@ -216,7 +214,7 @@ int irisgl_get_framebuffer(irisgl_framebuffer *fb)
     struct igl_window *w = igl_window_for(c, "irisgl_get_framebuffer");
     if (!w || !fb)
         return -1;
-    igl_bands_sync(c);
+    igl_frame_settle(c);
     fb->width = w->fb.width;
     fb->height = w->fb.height;
     fb->front = igl_frame_visible(w);

@@ -28,7 +28,6 @@
 #include "output.h"
 #include "planes.h"
 #include "state.h"
-#include "bands.h"
 
 /* A size the program left to the window manager (no prefsize or
  * prefposition): the whole screen, as the window manager's "sweep" would
@@ -261,7 +260,7 @@ void winclose(long gid)
     if (c->input.focus == gid)
         igl_input_focus(c, c->cur ? c->cur->gid : 0);
     igl_display_close(c, w);
-    igl_bands_sync(c);          /* its buffers are freed */
+    igl_frame_settle(c);          /* its buffers are freed */
     free_window(w);
 }
 
@@ -379,7 +378,7 @@ static int reshape(struct igl_context *c, struct igl_window *w,
     if (check_size(c, call, width, height) < 0)
         return -1;
     if (width != w->fb.width || height != w->fb.height) {
-        igl_bands_sync(c);      /* the old buffers are freed */
+        igl_frame_settle(c);      /* the old buffers are freed */
         if (igl_frame_alloc(&w->fb, (int)width, (int)height,
                             w->config.doublebuffer) < 0) {
             igl_warn(c, call, "out of memory for a %ldx%ld framebuffer "
