@@ -21,6 +21,9 @@ struct sbs_mesh {
     int verts;              /* 3 or 4 */
     long npolys;
     int passes;             /* drawn this many times a frame (0: once) */
+    int from_object;        /* recorded once into a display list (libirisgl:
+                               makeobj/callobj; OpenGL: glNewList/glCallList)
+                               and called each frame, else immediate mode */
     float *pos;             /* npolys * verts * 3 */
     float *nrm;             /* npolys * verts * 3 */
 };
@@ -46,6 +49,7 @@ struct sbs_scene {
     struct scene *ships;    /* SBS_SHIPS: the bridge scene, z + backface */
     /* the engines' own handles */
     long iris_gid;
+    long iris_object;       /* from_object: the object callobj draws */
     unsigned int mesa_list; /* display list or vertex buffer */
     unsigned int *mesa_px;  /* the RGBA buffer OSMesa draws it into */
 };

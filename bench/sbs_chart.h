@@ -8,7 +8,7 @@
 
 #include "sbs.h"
 
-#define SBS_N_SCENES 4
+#define SBS_N_SCENES 5
 enum sbs_engine { SBS_IRIS_1, SBS_IRIS_N, SBS_MESA, SBS_N_ENGINES };
 
 const char *sbs_engine_name(int e);

@@ -125,6 +125,8 @@ void sbs_mesa_release(struct sbs_scene *sc)
     }
     if (sc->kind == SBS_SHIPS)
         glDeleteLists(sc->mesa_list, (GLsizei)sc->ships->nmodels);
+    else if (sc->mesh.from_object)
+        glDeleteLists(sc->mesa_list, 1);
     else
         glDeleteBuffers(1, &sc->mesa_list);
     free(sc->mesa_px);
@@ -295,6 +297,25 @@ static void mesh_state(const struct sbs_scene *sc)
     glDisable(GL_CULL_FACE);
 }
 
+/* tris-obj: the same glBegin/glNormal/glVertex calls as libirisgl's
+ * bgnpolygon/n3f/v3f, compiled once into a display list. */
+static void record_mesh_list(struct sbs_scene *sc)
+{
+    const struct sbs_mesh *m = &sc->mesh;
+    const float *v = m->pos, *n = m->nrm;
+    sc->mesa_list = glGenLists(1);
+    glNewList(sc->mesa_list, GL_COMPILE);
+    for (long i = 0; i < m->npolys; i++) {
+        glBegin(GL_POLYGON);
+        for (int k = 0; k < m->verts; k++, v += 3, n += 3) {
+            glNormal3fv(n);
+            glVertex3fv(v);
+        }
+        glEnd();
+    }
+    glEndList();
+}
+
 static void upload_mesh(struct sbs_scene *sc)
 {
     const struct sbs_mesh *m = &sc->mesh;
@@ -315,6 +336,11 @@ static void mesa_mesh_frame(const struct sbs_scene *sc)
     const struct sbs_mesh *m = &sc->mesh;
     size_t bytes = (size_t)m->npolys * (size_t)m->verts * 3 * sizeof(float);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (m->from_object) {
+        glCallList(sc->mesa_list);
+        glFinish();
+        return;
+    }
     glBindBuffer(GL_ARRAY_BUFFER, sc->mesa_list);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
@@ -354,6 +380,8 @@ void sbs_mesa_setup(struct sbs_scene *sc)
     sbs_mesa_bind(sc);
     if (sc->kind == SBS_SHIPS)
         record_ship_lists(sc);
+    else if (sc->mesh.from_object)
+        record_mesh_list(sc);
     else
         upload_mesh(sc);
 }

@@ -3,8 +3,9 @@
  * sbs_scenes.c - the side-by-side scenes (sbs.h): their geometry, built
  * once with a fixed seed, and how libirisgl draws them.  The synthetic
  * scenes are drawn in immediate mode (bgnpolygon / n3f / v3f), the way
- * polyrate measures polygons/s; the ship scene exactly as irisrender
- * draws it (scene_draw_frame, display lists).
+ * polyrate measures polygons/s, or (tris-obj) the same calls recorded
+ * once into an object and called each frame; the ship scene exactly as
+ * irisrender draws it (scene_draw_frame, display lists).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -129,6 +130,9 @@ void sbs_load_ships(struct sbs_scene *sc, const char *path)
 void sbs_scene_free(struct sbs_scene *sc)
 {
     sbs_mesa_release(sc);
+    if (sc->iris_object > 0)
+        delobj(sc->iris_object);
+    sc->iris_object = 0;
     if (sc->iris_gid > 0)
         winclose(sc->iris_gid);
     sc->iris_gid = 0;
@@ -157,6 +161,20 @@ static void define_lighting(void)
     lmdef(DEFLMODEL, SBS_LMODEL, 0, model);
 }
 
+/* One pass over the mesh's polygons: immediate mode, or recorded. */
+static void mesh_calls(const struct sbs_mesh *m)
+{
+    const float *v = m->pos, *n = m->nrm;
+    for (long i = 0; i < m->npolys; i++) {
+        bgnpolygon();
+        for (int k = 0; k < m->verts; k++, v += 3, n += 3) {
+            n3f(n);
+            v3f(v);
+        }
+        endpolygon();
+    }
+}
+
 void sbs_iris_setup(struct sbs_scene *sc)
 {
     char err[512];
@@ -178,6 +196,12 @@ void sbs_iris_setup(struct sbs_scene *sc)
     singlebuffer();
     gconfig();
     define_lighting();
+    if (sc->mesh.from_object) {
+        sc->iris_object = genobj();
+        makeobj(sc->iris_object);
+        mesh_calls(&sc->mesh);
+        closeobj();
+    }
     sc->polys = sc->mesh.npolys * (sc->mesh.passes > 1 ? sc->mesh.passes : 1);
 }
 
@@ -201,19 +225,15 @@ static void mesh_state(const struct sbs_scene *sc)
 }
 
 __attribute__((noinline))
-static void iris_mesh_frame(const struct sbs_mesh *m)
+static void iris_mesh_frame(const struct sbs_scene *sc)
 {
+    const struct sbs_mesh *m = &sc->mesh;
     czclear(0, getgdesc(GD_ZMAX));
     for (int p = 0; p < (m->passes > 1 ? m->passes : 1); p++) {
-        const float *v = m->pos, *n = m->nrm;
-        for (long i = 0; i < m->npolys; i++) {
-            bgnpolygon();
-            for (int k = 0; k < m->verts; k++, v += 3, n += 3) {
-                n3f(n);
-                v3f(v);
-            }
-            endpolygon();
-        }
+        if (m->from_object)
+            callobj(sc->iris_object);
+        else
+            mesh_calls(m);
     }
     finish();
 }
@@ -230,7 +250,7 @@ void sbs_iris_frames(struct sbs_scene *sc, int first, int frames)
     }
     mesh_state(sc);
     for (int f = 0; f < frames; f++)
-        iris_mesh_frame(&sc->mesh);
+        iris_mesh_frame(sc);
 }
 
 const unsigned int *sbs_iris_pixels(struct sbs_scene *sc)

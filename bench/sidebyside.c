@@ -8,6 +8,9 @@
  *   small-tris  100,000 lit Gouraud z-buffered triangles of ~20 pixels
  *   big-quads   200 large overlapping lit quads (fill-bound)
  *   quads-100   lit Gouraud z-buffered 100-pixel quads on a grid
+ *   tris-obj    small-tris recorded once into a display list and called
+ *               each frame (callobj; glCallList): what compiling a list
+ *               saves over immediate mode
  *
  * Engines: libirisgl on one thread, libirisgl on N threads and llvmpipe
  * on N threads (LP_NUM_THREADS, N from IRISGL_THREADS or the cores).
@@ -53,8 +56,9 @@ static const char usage[] =
     "usage: sidebyside [--quick] [--runs N] [--threads N] [-o DIR]\n"
     "                  [--images DIR] [--scene FILE]\n"
     "libirisgl against Mesa's llvmpipe (OSMesa, when built with it: make\n"
-    "bench-mesa) on the bridge scene, 100,000 small triangles, 200 large\n"
-    "quads and 100-pixel quads, interleaved in one run; prints frame times\n"
+    "bench-mesa) on the bridge scene, 100,000 small triangles (immediate\n"
+    "mode and from a display list), 200 large quads and 100-pixel quads,\n"
+    "interleaved in one run; prints frame times\n"
     "(median [min - max]), polygons/s, the ratio between the two and the\n"
     "speed targets.  Threads: --threads, else IRISGL_THREADS, else the\n"
     "cores.  Results in DIR (default bench/results), the two pictures of\n"
@@ -99,12 +103,14 @@ static void parse_args(int argc, char **argv, struct options *o)
 static void build_scenes(const struct options *o)
 {
     static const char *keys[SBS_N_SCENES] = { "ships", "small-tris",
-                                             "big-quads", "quads-100" };
+                                             "big-quads", "quads-100",
+                                             "tris-obj" };
     static const char *titles[SBS_N_SCENES] = {
         "four ships + near-clipped ocean (z + backface)",
         "100,000 lit 20-pixel triangles",
         "200 large overlapping lit quads (fill)",
-        "lit Gouraud z 100-pixel quads, 8 passes a frame" };
+        "lit Gouraud z 100-pixel quads, 8 passes a frame",
+        "100,000 lit 20-pixel triangles from a display list" };
     const int w = 1280, h = 1024;
     sbs_load_ships(&scenes[0], o->scene);
     for (int s = 1; s < SBS_N_SCENES; s++) {
@@ -120,6 +126,9 @@ static void build_scenes(const struct options *o)
      * frame make it a small part (the later passes still read and write
      * every z, LEQUAL) */
     scenes[3].mesh.passes = 8;
+    /* small-tris again (the same seed, the same triangles), recorded */
+    sbs_mesh_small_tris(&scenes[4].mesh, w, h, 100000, 20.0);
+    scenes[4].mesh.from_object = 1;
     for (int s = 0; s < SBS_N_SCENES; s++) {
         scenes[s].key = keys[s];
         scenes[s].title = titles[s];
