@@ -204,8 +204,50 @@ void getscrmask(Screencoord *l, Screencoord *r, Screencoord *b,
 
 /* ---- primitives ------------------------------------------------------- */
 
-static void begin(enum igl_primitive p) { opi(IGL_OP_BEGIN, p, 0, 0, 0, 1); }
-static void end(enum igl_primitive p) { opi(IGL_OP_END, p, 0, 0, 0, 1); }
+/* The hot calls (begin and end of a primitive, vertices, normals and
+ * colours: a program makes them a million times a frame).  With no
+ * object open their op would be executed at once, so they call the
+ * handler directly, with the same arguments the op would carry: no
+ * packing, no igl_submit, no dispatch table (docs/design.md, "Display
+ * lists compiled, and the cost of a call").  With an object open they
+ * pack and submit the op as every other call does, in the functions
+ * below, which keep the op off the direct path. */
+static void submit_int(struct igl_context *c, enum igl_opcode code, long a)
+{
+    struct igl_op op = { .code = code, .nargs = 1 };
+    op.a[0].i = a;
+    igl_submit(c, &op);
+}
+
+static void submit_floats(struct igl_context *c, enum igl_opcode code,
+                          float x, float y, float z, float w, int nargs)
+{
+    struct igl_op op = { .code = code, .nargs = nargs };
+    op.a[0].f = x;
+    op.a[1].f = y;
+    op.a[2].f = z;
+    if (nargs > 3)
+        op.a[3].f = w;
+    igl_submit(c, &op);
+}
+
+static void begin(enum igl_primitive p)
+{
+    struct igl_context *c = igl_context();
+    if (igl_immediate(c))
+        igl_prim_begin(c, p);
+    else
+        submit_int(c, IGL_OP_BEGIN, p);
+}
+
+static void end(enum igl_primitive p)
+{
+    struct igl_context *c = igl_context();
+    if (igl_immediate(c))
+        igl_prim_end(c, p);
+    else
+        submit_int(c, IGL_OP_END, p);
+}
 
 void bgnpolygon(void) { begin(IGL_PRIM_POLYGON); }
 void endpolygon(void) { end(IGL_PRIM_POLYGON); }
@@ -221,32 +263,52 @@ void endclosedline(void) { end(IGL_PRIM_CLOSEDLINE); }
 void bgnpoint(void) { begin(IGL_PRIM_POINT); }
 void endpoint(void) { end(IGL_PRIM_POINT); }
 
+static void vertexf(float x, float y, float z, float w)
+{
+    struct igl_context *c = igl_context();
+    if (igl_immediate(c))
+        igl_prim_vertex(c, x, y, z, w);
+    else
+        submit_floats(c, IGL_OP_VERTEX, x, y, z, w, 4);
+}
+
+/* The double, long and short forms go through double, as they always
+ * have: a long beyond 2^24 rounds once, to the float nearest its double. */
 static void vertex(double x, double y, double z, double w)
 {
-    opf4(IGL_OP_VERTEX, (float)x, (float)y, (float)z, (float)w);
+    vertexf((float)x, (float)y, (float)z, (float)w);
 }
 
 void v2d(const double v[2]) { vertex(v[0], v[1], 0, 1); }
-void v2f(const float v[2]) { vertex(v[0], v[1], 0, 1); }
+void v2f(const float v[2]) { vertexf(v[0], v[1], 0, 1); }
 void v2i(const long v[2]) { vertex((double)v[0], (double)v[1], 0, 1); }
 void v2s(const short v[2]) { vertex(v[0], v[1], 0, 1); }
 void v3d(const double v[3]) { vertex(v[0], v[1], v[2], 1); }
-void v3f(const float v[3]) { vertex(v[0], v[1], v[2], 1); }
+void v3f(const float v[3]) { vertexf(v[0], v[1], v[2], 1); }
 void v3i(const long v[3])
 {
     vertex((double)v[0], (double)v[1], (double)v[2], 1);
 }
 void v3s(const short v[3]) { vertex(v[0], v[1], v[2], 1); }
 void v4d(const double v[4]) { vertex(v[0], v[1], v[2], v[3]); }
-void v4f(const float v[4]) { vertex(v[0], v[1], v[2], v[3]); }
+void v4f(const float v[4]) { vertexf(v[0], v[1], v[2], v[3]); }
 void v4i(const long v[4])
 {
     vertex((double)v[0], (double)v[1], (double)v[2], (double)v[3]);
 }
 void v4s(const short v[4]) { vertex(v[0], v[1], v[2], v[3]); }
 
-void n3f(const float n[3]) { opf3(IGL_OP_NORMAL, n[0], n[1], n[2]); }
-void normal(const Coord n[3]) { opf3(IGL_OP_NORMAL, n[0], n[1], n[2]); }
+static void normal3(float x, float y, float z)
+{
+    struct igl_context *c = igl_context();
+    if (igl_immediate(c))
+        igl_prim_normal(c, x, y, z);
+    else
+        submit_floats(c, IGL_OP_NORMAL, x, y, z, 0, 3);
+}
+
+void n3f(const float n[3]) { normal3(n[0], n[1], n[2]); }
+void normal(const Coord n[3]) { normal3(n[0], n[1], n[2]); }
 void nmode(long mode) { opi(IGL_OP_NMODE, mode, 0, 0, 0, 1); }
 
 /* The six typed forms of a coordinate call (float, long, short; 3-D and
@@ -408,7 +470,8 @@ long getlwidth(void)
 
 /* ---- colour ------------------------------------------------------------ */
 
-static void rgba(float r, float g, float b, float a, enum igl_color_call call)
+static void submit_rgba(struct igl_context *c, float r, float g, float b,
+                        float a, enum igl_color_call call)
 {
     struct igl_op op = { .code = IGL_OP_COLOR, .nargs = 5 };
     op.a[0].f = r;
@@ -416,7 +479,17 @@ static void rgba(float r, float g, float b, float a, enum igl_color_call call)
     op.a[2].f = b;
     op.a[3].f = a;
     op.a[4].i = call;
-    submit(&op);
+    igl_submit(c, &op);
+}
+
+/* A hot call (see begin). */
+static void rgba(float r, float g, float b, float a, enum igl_color_call call)
+{
+    struct igl_context *c = igl_context();
+    if (igl_immediate(c))
+        igl_color_rgba(c, r, g, b, a, call);
+    else
+        submit_rgba(c, r, g, b, a, call);
 }
 
 void cpack(unsigned long abgr)

@@ -32,6 +32,13 @@ struct igl_op {
     long ndata;                 /* floats in data */
 };
 
+/* Whether an op submitted now would be executed at once (no object is
+ * open): the hot entry points then call their handler directly. */
+static inline int igl_immediate(const struct igl_context *c)
+{
+    return !c->recording;
+}
+
 /* Executes op now, or records it when an object is open. */
 void igl_submit(struct igl_context *c, const struct igl_op *op);
 
