@@ -19,6 +19,7 @@
 #include "input.h"
 #include "irisgl.h"
 #include "menu.h"
+#include "object.h"
 #include "raster.h"
 
 /* The IRIS-4D/70G screen, the size of a window nobody asked to size. */
@@ -374,21 +375,6 @@ struct igl_font {
     int lfont;                  /* defined by deflfont: getfonttype */
 };
 
-/* ---- display lists --------------------------------------------------- */
-
-/* One recorded call (object.c). */
-struct igl_record;
-
-struct igl_object {
-    Object id;
-    struct igl_record *recs;    /* recorded calls, in order (object.h) */
-    long n;
-    size_t cap;
-    long at;                    /* editing: records go in before this one */
-    int replacing;              /* objreplace: new records overwrite */
-    int calling;                /* being replayed by callobj */
-};
-
 /* A basis matrix from defbasis. */
 struct igl_basis {
     long id;
@@ -447,13 +433,7 @@ struct igl_context {
     } *patterns;
     size_t patterns_cap;
 
-    struct igl_object *objects;
-    long nobjects;
-    size_t objects_cap;
-    struct igl_object *recording;       /* object open in makeobj */
-    Object next_genobj;                 /* genobj's running counter */
-    int replay_depth;
-    int replay_abandoned;               /* unwinding a runaway callobj */
+    struct igl_objects objects;         /* display lists (object.h) */
 
     unsigned char *queued;              /* one flag per Device value */
     struct igl_event *events;

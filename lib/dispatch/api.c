@@ -788,6 +788,10 @@ void lmbind(short target, short index)
 
 void lmcolor(long mode) { opi(IGL_OP_LMCOLOR, mode, 0, 0, 0, 1); }
 
+/* ---- display lists: callobj (replayed in ops.c) ------------------------ */
+
+void callobj(Object id) { opi(IGL_OP_CALLOBJ, id, 0, 0, 0, 1); }
+
 /* ---- callfunc ---------------------------------------------------------- */
 
 /* callfunc(3G): the function and its arguments are packed into the op's

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * object.c - display lists.
+ * object.c - display lists' storage: the objects, recording into them,
+ * and their compiled form.
  *
  * Between makeobj and closeobj every recordable call (ops.def) is stored
  * instead of executed: an object is an array of records, each one op
@@ -8,35 +9,80 @@
  * records (rather than one byte stream) is what makes editing simple:
  * objinsert, objdelete and objreplace (object_edit.c) insert and remove
  * whole records, and a tag is a record of its own, so it keeps its place
- * whatever is edited around it.  callobj replays the records through the
- * same executors immediate mode uses, so a recorded state change or
- * matrix call happens at callobj time and nowhere else.  Nesting
- * (callobj inside an object) is allowed up to a depth that catches an
- * object calling itself.
+ * whatever is edited around it.
+ *
+ * callobj (ops.c) replays an object from its compiled form, built here
+ * from the records at the first callobj after they changed: the runs of
+ * bgn/end, vertex, normal and colour calls, which are nearly all of a
+ * ship's calls, are decoded once into packed arrays; every other record
+ * stays an op executed as immediate mode executes it.  The same handlers
+ * get the same arguments in the same order, so every pixel is the same
+ * (docs/design.md, "Display lists compiled, and the cost of a call").
+ *
+ * Nothing here executes a call: the replay is ops.c's, the IRIS GL
+ * calls are object_calls.c's and object_edit.c's.
  */
 #include "object.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_CALL_DEPTH 256
+#include "context.h"
 
 struct igl_object *igl_object_find(struct igl_context *c, Object id)
 {
-    for (long i = 0; i < c->nobjects; i++)
-        if (c->objects[i].id == id)
-            return &c->objects[i];
+    struct igl_objects *ob = &c->objects;
+    for (long i = 0; i < ob->n; i++)
+        if (ob->list[i].id == id)
+            return &ob->list[i];
     return NULL;
 }
 
-static long object_index(struct igl_context *c, Object id)
+struct igl_object *igl_object_add(struct igl_context *c, Object id)
 {
-    struct igl_object *o = igl_object_find(c, id);
-    return o ? (long)(o - c->objects) : -1;
+    struct igl_objects *ob = &c->objects;
+    struct igl_object *list, *o;
+    long open = ob->recording ? (long)(ob->recording - ob->list) : -1;
+    list = igl_grow(ob->list, &ob->cap, (size_t)ob->n + 1, sizeof *list);
+    if (!list)
+        return NULL;
+    ob->list = list;
+    if (open >= 0)
+        ob->recording = &list[open];
+    o = &list[ob->n++];
+    memset(o, 0, sizeof *o);
+    o->id = id;
+    return o;
+}
+
+void igl_object_remove(struct igl_context *c, struct igl_object *o)
+{
+    struct igl_objects *ob = &c->objects;
+    long index = (long)(o - ob->list);
+    Object open_id = ob->recording ? ob->recording->id : 0;
+    int was_open = ob->recording != NULL;
+    igl_object_free_records(o, 0, o->n);
+    free(o->recs);
+    memmove(&ob->list[index], &ob->list[index + 1],
+            (size_t)(ob->n - index - 1) * sizeof *ob->list);
+    ob->n--;
+    /* The open object may have moved down a slot. */
+    ob->recording = was_open ? igl_object_find(c, open_id) : NULL;
+}
+
+static void forget_compiled(struct igl_object *o)
+{
+    if (!o->compiled)
+        return;
+    free(o->compiled->steps);
+    free(o->compiled->calls);
+    free(o->compiled);
+    o->compiled = NULL;
 }
 
 void igl_object_free_records(struct igl_object *o, long from, long to)
 {
+    forget_compiled(o);
     for (long i = from; i < to; i++) {
         free((void *)o->recs[i].op.data);
         o->recs[i].op.data = NULL;
@@ -84,7 +130,7 @@ static long next_replaceable(const struct igl_object *o)
 
 void igl_object_record(struct igl_context *c, const struct igl_op *op)
 {
-    struct igl_object *o = c->recording;
+    struct igl_object *o = c->objects.recording;
     struct igl_record r, *recs;
     long at = o->at;
     if (o->calling) {
@@ -95,6 +141,7 @@ void igl_object_record(struct igl_context *c, const struct igl_op *op)
                  "not recorded", o->id);
         return;
     }
+    forget_compiled(o);
     if (copy_op(&r, op) < 0)
         goto oom;
     if (o->replacing) {
@@ -124,212 +171,90 @@ oom:
              "is lost");
 }
 
-/* callfunc(3G): "the function fctn(nargs, arg1, arg2, ..., argn) is
- * called when callfunc executes in the object".  C calls a function
- * with a count of arguments fixed where it is written, so the call is
- * spelled out for each count up to CALLFUNC_MAX_ARGS (the entry point
- * refuses more). */
-void igl_object_callfunc(struct igl_context *c, long nargs,
-                         const float *data, long ndata)
+/* ---- the compiled form ------------------------------------------------ */
+
+/* The packed form of op, or -1 when op is not one of a run's calls. */
+static int pack(const struct igl_op *op, struct igl_packed_call *p)
 {
-    int (*f)() = NULL;
-    long a[CALLFUNC_MAX_ARGS] = { 0 };
-    (void)c;
-    if (nargs < 0 || nargs > CALLFUNC_MAX_ARGS ||
-        (size_t)ndata * sizeof *data < sizeof f + sizeof *a * (size_t)nargs)
-        return;
-    memcpy(&f, data, sizeof f);
-    memcpy(a, (const char *)data + sizeof f, sizeof *a * (size_t)nargs);
-    switch (nargs) {
-    case 0: f(nargs); break;
-    case 1: f(nargs, a[0]); break;
-    case 2: f(nargs, a[0], a[1]); break;
-    case 3: f(nargs, a[0], a[1], a[2]); break;
-    case 4: f(nargs, a[0], a[1], a[2], a[3]); break;
-    case 5: f(nargs, a[0], a[1], a[2], a[3], a[4]); break;
-    case 6: f(nargs, a[0], a[1], a[2], a[3], a[4], a[5]); break;
-    case 7: f(nargs, a[0], a[1], a[2], a[3], a[4], a[5], a[6]); break;
-    case 8: f(nargs, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]); break;
-    case 9:
-        f(nargs, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]);
-        break;
+    memset(p, 0, sizeof *p);
+    switch (op->code) {
+    case IGL_OP_BEGIN:
+        p->kind = IGL_PACKED_BEGIN;
+        p->arg = (int)op->a[0].i;
+        /* a primitive beyond int is refused by the handler either way */
+        return op->a[0].i == p->arg ? 0 : -1;
+    case IGL_OP_END:
+        p->kind = IGL_PACKED_END;
+        p->arg = (int)op->a[0].i;
+        return op->a[0].i == p->arg ? 0 : -1;
+    case IGL_OP_VERTEX:
+        p->kind = IGL_PACKED_VERTEX;
+        for (int k = 0; k < 4; k++)
+            p->v[k] = op->a[k].f;
+        return 0;
+    case IGL_OP_NORMAL:
+        p->kind = IGL_PACKED_NORMAL;
+        for (int k = 0; k < 3; k++)
+            p->v[k] = op->a[k].f;
+        return 0;
+    case IGL_OP_COLOR:
+        p->kind = IGL_PACKED_COLOR;
+        for (int k = 0; k < 4; k++)
+            p->v[k] = op->a[k].f;
+        p->arg = (int)op->a[4].i;
+        return op->a[4].i == p->arg ? 0 : -1;
     default:
-        f(nargs, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8],
-          a[9]);
-        break;
+        return -1;
     }
 }
 
-void igl_object_tag(struct igl_context *c, long tag)
+static struct igl_compiled *compile(const struct igl_object *o)
 {
-    (void)c;
-    (void)tag;
-}
-
-/* Runs the records in order.  The object cannot be edited or deleted
- * while it runs (o->calling), so its records stay put. */
-static void replay(struct igl_context *c, const struct igl_record *recs,
-                   long n)
-{
-    for (long i = 0; i < n; i++) {
-        igl_execute(c, &recs[i].op);
-        if (c->replay_abandoned)
-            return;
-        if (c->bbox_culled) {
-            /* bbox2(3G): the rest of this object is skipped. */
-            c->bbox_culled = 0;
-            return;
+    struct igl_compiled *k = calloc(1, sizeof *k);
+    size_t steps_cap = 0, calls_cap = 0;
+    if (!k)
+        return NULL;
+    for (long i = 0; i < o->n; i++) {
+        struct igl_packed_call p;
+        struct igl_compiled_step *last =
+            k->nsteps > 0 ? &k->steps[k->nsteps - 1] : NULL;
+        int packed = pack(&o->recs[i].op, &p) == 0;
+        if (packed) {
+            struct igl_packed_call *calls =
+                igl_grow(k->calls, &calls_cap, (size_t)k->ncalls + 1,
+                         sizeof *calls);
+            if (!calls)
+                goto oom;
+            k->calls = calls;
+            k->calls[k->ncalls] = p;
         }
-    }
-}
-
-void igl_object_call(struct igl_context *c, long id)
-{
-    struct igl_object *o = igl_object_find(c, id);
-    if (!o) {
-        igl_warn(c, "callobj", "object %ld does not exist (ignored)", id);
-        return;
-    }
-    if (c->replay_depth >= MAX_CALL_DEPTH) {
-        /* An object calling itself: the whole outermost callobj is given
-         * up, since an object calling itself twice would otherwise be
-         * replayed 2^depth times before any limit on depth helped. */
-        igl_warn(c, "callobj", "objects nested deeper than %d (an object "
-                 "calling itself?); the outermost callobj is abandoned",
-                 MAX_CALL_DEPTH);
-        c->replay_abandoned = 1;
-        return;
-    }
-    c->replay_depth++;
-    o->calling++;
-    replay(c, o->recs, o->n);
-    /* Creating objects while replaying (from a warning handler) may have
-     * moved the object table. */
-    o = igl_object_find(c, id);
-    if (o)
-        o->calling--;
-    c->replay_depth--;
-    if (c->replay_depth == 0)
-        c->replay_abandoned = 0;
-}
-
-/* ---- the IRIS GL calls (not recorded) -------------------------------- */
-
-void makeobj(Object id)
-{
-    struct igl_context *c = igl_context();
-    struct igl_object *o;
-    if (c->recording) {
-        /* Closed before the warning: a handler that opens or deletes
-         * objects must find the library in its final state. */
-        Object open_id = c->recording->id;
-        c->recording = NULL;
-        igl_warn(c, "makeobj", "object %ld is still open; closing it first",
-                 open_id);
-    }
-    o = igl_object_find(c, id);
-    if (o && o->calling) {
-        igl_warn(c, "makeobj", "object %ld is being called (ignored)", id);
-        return;
-    }
-    if (!o) {
-        void *objects = igl_grow(c->objects, &c->objects_cap,
-                                 (size_t)c->nobjects + 1, sizeof *c->objects);
-        if (!objects) {
-            igl_warn(c, "makeobj", "out of memory (ignored)");
-            return;
+        if (packed && last && last->ncalls > 0) {
+            last->ncalls++;     /* the run goes on */
+        } else {
+            struct igl_compiled_step *steps =
+                igl_grow(k->steps, &steps_cap, (size_t)k->nsteps + 1,
+                         sizeof *steps);
+            if (!steps)
+                goto oom;
+            k->steps = steps;
+            k->steps[k->nsteps].rec = i;
+            k->steps[k->nsteps].first = k->ncalls;
+            k->steps[k->nsteps].ncalls = packed;
+            k->nsteps++;
         }
-        c->objects = objects;
-        o = &c->objects[c->nobjects++];
-        memset(o, 0, sizeof *o);
-        o->id = id;
+        k->ncalls += packed;
     }
-    /* makeobj(3G): an existing object is emptied and recorded anew. */
-    igl_object_free_records(o, 0, o->n);
-    o->n = 0;
-    o->at = 0;
-    o->replacing = 0;
-    c->recording = o;
+    return k;
+oom:
+    free(k->steps);
+    free(k->calls);
+    free(k);
+    return NULL;
 }
 
-void closeobj(void)
+const struct igl_compiled *igl_object_compiled(struct igl_object *o)
 {
-    struct igl_context *c = igl_context();
-    if (!c->recording) {
-        igl_warn(c, "closeobj", "no object is open (ignored)");
-        return;
-    }
-    c->recording->at = c->recording->n;
-    c->recording->replacing = 0;
-    c->recording = NULL;
-}
-
-void callobj(Object id)
-{
-    struct igl_context *c = igl_context();
-    struct igl_op op;
-    memset(&op, 0, sizeof op);
-    op.code = IGL_OP_CALLOBJ;
-    op.nargs = 1;
-    op.a[0].i = id;
-    igl_submit(c, &op);
-}
-
-void delobj(Object id)
-{
-    struct igl_context *c = igl_context();
-    long index = object_index(c, id);
-    struct igl_object *o;
-    Object open_id;
-    int was_open, deleted_open;
-    if (index < 0) {
-        igl_warn(c, "delobj", "object %ld does not exist (ignored)", id);
-        return;
-    }
-    o = &c->objects[index];
-    if (o->calling) {
-        igl_warn(c, "delobj", "object %ld is being called (ignored)", id);
-        return;
-    }
-    deleted_open = c->recording == o;
-    if (deleted_open)
-        c->recording = NULL;
-    open_id = c->recording ? c->recording->id : 0;
-    was_open = c->recording != NULL;
-    igl_object_free_records(o, 0, o->n);
-    free(o->recs);
-    memmove(&c->objects[index], &c->objects[index + 1],
-            (size_t)(c->nobjects - index - 1) * sizeof *c->objects);
-    c->nobjects--;
-    /* The open object may have moved down a slot. */
-    c->recording = was_open ? igl_object_find(c, open_id) : NULL;
-    /* Warned only once the object is gone: a handler that deletes it
-     * again finds nothing to free (the re-entry rule). */
-    if (deleted_open)
-        igl_warn(c, "delobj", "object %ld is open; closed and deleted", id);
-}
-
-Object genobj(void)
-{
-    struct igl_context *c = igl_context();
-    /* genobj(3G): unique numbers, whether or not they name an object yet;
-     * a running counter that skips names already in use. */
-    do {
-        if (c->next_genobj <= 0 || c->next_genobj >= 0x7fffffffL)
-            c->next_genobj = 1;
-        else
-            c->next_genobj++;
-    } while (igl_object_find(c, c->next_genobj));
-    return c->next_genobj;
-}
-
-Boolean isobj(Object id)
-{
-    return igl_object_find(igl_context(), id) != NULL;
-}
-
-Object getopenobj(void)
-{
-    struct igl_context *c = igl_context();
-    return c->recording ? c->recording->id : -1;
+    if (!o->compiled)
+        o->compiled = compile(o);
+    return o->compiled;
 }

@@ -14,22 +14,24 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "context.h"
+
 /* The object open for editing, or NULL after one warning naming call.
  * An open object that is also being replayed (a warning handler opened it
  * mid-callobj) is refused: editing it would free or move the records the
  * replay is walking (the re-entry rule, docs/design.md). */
 static struct igl_object *open_object(struct igl_context *c, const char *call)
 {
-    if (!c->recording) {
+    if (!c->objects.recording) {
         igl_warn(c, call, "no object is open for editing (ignored)");
         return NULL;
     }
-    if (c->recording->calling) {
+    if (c->objects.recording->calling) {
         igl_warn(c, call, "object %ld is being called (ignored)",
-                 c->recording->id);
+                 c->objects.recording->id);
         return NULL;
     }
-    return c->recording;
+    return c->objects.recording;
 }
 
 /* The index of tag t in o, or -2 after one warning naming call. */
@@ -56,12 +58,12 @@ void editobj(Object id)
         igl_warn(c, "editobj", "object %ld is being called (ignored)", id);
         return;
     }
-    Object closed = c->recording && c->recording != o ? c->recording->id
+    Object closed = c->objects.recording && c->objects.recording != o ? c->objects.recording->id
                                                       : 0;
     /* The editing pointer starts at the end of the object. */
     o->at = o->n;
     o->replacing = 0;
-    c->recording = o;
+    c->objects.recording = o;
     /* Warned after the change: o may move if the handler makes objects. */
     if (closed)
         igl_warn(c, "editobj", "object %ld is still open; closing it first",
@@ -156,17 +158,17 @@ Tag gentag(void)
             c->next_gentag = 1;
         else
             c->next_gentag++;
-    } while (c->recording &&
-             igl_object_tag_index(c->recording, c->next_gentag) != -2);
+    } while (c->objects.recording &&
+             igl_object_tag_index(c->objects.recording, c->next_gentag) != -2);
     return c->next_gentag;
 }
 
 Boolean istag(Tag t)
 {
     struct igl_context *c = igl_context();
-    if (!c->recording || t == STARTTAG || t == ENDTAG)
-        return c->recording != NULL && (t == STARTTAG || t == ENDTAG);
-    return igl_object_tag_index(c->recording, t) >= 0;
+    if (!c->objects.recording || t == STARTTAG || t == ENDTAG)
+        return c->objects.recording != NULL && (t == STARTTAG || t == ENDTAG);
+    return igl_object_tag_index(c->objects.recording, t) >= 0;
 }
 
 /* Removes records [from, to) of o, keeping the editing point on the same
@@ -257,40 +259,4 @@ void objreplace(Tag t)
         return;
     o->at = i >= o->n ? o->n : i + 1;
     o->replacing = 1;
-}
-
-void chunksize(long chunk)
-{
-    struct igl_context *c = igl_context();
-    /* chunksize(3G) sizes the memory objects grow by; records grow as
-     * they need, so only the argument is checked. */
-    if (chunk <= 0)
-        igl_warn(c, "chunksize", "chunk size %ld is not positive (ignored)",
-                 chunk);
-    else if (c->nobjects > 0)
-        igl_warn(c, "chunksize", "called after objects exist (no effect)");
-}
-
-void compactify(Object id)
-{
-    struct igl_context *c = igl_context();
-    struct igl_object *o = igl_object_find(c, id);
-    struct igl_record *r;
-    if (!o) {
-        igl_warn(c, "compactify", "object %ld does not exist (ignored)", id);
-        return;
-    }
-    if (o->calling) {
-        /* A replay walks o->recs; realloc would move them under it. */
-        igl_warn(c, "compactify", "object %ld is being called (ignored)", id);
-        return;
-    }
-    /* compactify(3G): give back the slack left by editing. */
-    if (o->n == 0 || o->cap == (size_t)o->n)
-        return;
-    r = realloc(o->recs, sizeof *o->recs * (size_t)o->n);
-    if (r) {
-        o->recs = r;
-        o->cap = (size_t)o->n;
-    }
 }

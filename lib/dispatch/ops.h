@@ -1,42 +1,21 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * ops.h - recordable calls as data: the opcode enum generated from
- * ops.def, the packed op every entry point builds, and the one funnel
- * (igl_submit) that either executes an op or appends it to the object
- * being recorded.
+ * ops.h - carrying recordable calls out: the one funnel (igl_submit)
+ * that either executes an op or appends it to the object being
+ * recorded, the executor, and callobj's replay of an object (ops.c).
+ * The op itself is op.h's.
  */
 #ifndef IGL_OPS_H
 #define IGL_OPS_H
 
 #include "context.h"
-
-enum igl_opcode {
-#define OP(name, sig, fn) IGL_OP_##name,
-#include "ops.def"
-#undef OP
-    IGL_OP_COUNT
-};
-
-#define IGL_OP_MAXARGS 7
-
-union igl_arg {
-    float f;
-    long i;
-};
-
-struct igl_op {
-    enum igl_opcode code;
-    int nargs;
-    union igl_arg a[IGL_OP_MAXARGS];
-    const float *data;          /* variable-length payload, or NULL */
-    long ndata;                 /* floats in data */
-};
+#include "op.h"
 
 /* Whether an op submitted now would be executed at once (no object is
  * open): the hot entry points then call their handler directly. */
 static inline int igl_immediate(const struct igl_context *c)
 {
-    return !c->recording;
+    return !c->objects.recording;
 }
 
 /* Executes op now, or records it when an object is open. */
@@ -46,9 +25,28 @@ void igl_submit(struct igl_context *c, const struct igl_op *op);
 void igl_execute(struct igl_context *c, const struct igl_op *op);
 
 /* Packs and submits an op from the current context: nargs integer
- * arguments (or floats) and an optional payload. */
+ * arguments (or floats) and an optional payload.  Packing is api.c's
+ * (docs/design.md, "Where does my call go"): these are defined beside it
+ * (api_submit.c), for the stage files that still pack calls of their
+ * own. */
 void igl_submit_ints(enum igl_opcode code, int nargs, const long *args,
                      const float *data, long ndata);
 void igl_submit_floats(enum igl_opcode code, int nargs, const float *args);
+
+/* op CALLOBJ: replays object id's calls (its compiled form when it has
+ * one, object.h). */
+void igl_object_call(struct igl_context *c, long id);
+
+/* op TAG: a tag marks a place in an object and does nothing when the
+ * object is called. */
+void igl_object_tag(struct igl_context *c, long tag);
+
+/* The most arguments callfunc passes on. */
+#define CALLFUNC_MAX_ARGS 10
+
+/* op CALLFUNC: calls the C function whose pointer starts data with nargs
+ * and the nargs longs that follow it there (callfunc(3G)). */
+void igl_object_callfunc(struct igl_context *c, long nargs,
+                         const float *data, long ndata);
 
 #endif

@@ -335,7 +335,7 @@ static struct igl_window *rect_window(struct igl_context *c, const char *call,
         igl_warn(c, call, "the pixel array is NULL (ignored)");
         return NULL;
     }
-    if (c->recording)
+    if (c->objects.recording)
         igl_warn(c, call, "pixel writes are not recorded in objects; "
                  "written now");
     return w;

@@ -171,7 +171,7 @@ void igl_arc_bbox2(struct igl_context *c, float xmin, float ymin, float x1,
     const struct igl_rect *v;
     if (!w)
         return;
-    if (c->replay_depth == 0)
+    if (c->objects.replay_depth == 0)
         return;                 /* outside an object there is no "rest" */
     igl_matrix_update(&w->st.m);
     for (int i = 0; i < 4; i++) {
@@ -200,7 +200,7 @@ void screenspace(void)
 {
     struct igl_context *c = igl_context();
     long x, y;
-    if (c->recording) {
+    if (c->objects.recording) {
         igl_warn(c, "screenspace", "available only in immediate mode "
                  "(ignored)");
         return;
@@ -231,7 +231,7 @@ static int unproject(struct igl_context *c, const char *call, Object vobj,
     int ok;
     if (!w)
         return -1;
-    if (c->recording) {
+    if (c->objects.recording) {
         igl_warn(c, call, "available only in immediate mode (ignored)");
         return -1;
     }

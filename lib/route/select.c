@@ -220,7 +220,7 @@ static void begin_mode(struct igl_context *c, const char *call,
     struct igl_select *s;
     if (!w)
         return;
-    if (c->recording) {
+    if (c->objects.recording) {
         /* pick(3G) and its kin: available only in immediate mode. */
         igl_warn(c, call, "not allowed inside makeobj (ignored)");
         return;
@@ -343,7 +343,7 @@ static void transform_point(const char *call, float x, float y, float z,
     struct igl_context *c = igl_context();
     struct igl_select *s = c->select;
     struct igl_window *win;
-    if (c->recording) {
+    if (c->objects.recording) {
         igl_warn(c, call, "available only in immediate mode (ignored)");
         return;
     }
