@@ -49,6 +49,17 @@ static unsigned *snapshot(void)
     return px;
 }
 
+/* Enough callobjs that the last ones replay the compiled form (the
+ * first few after a change replay the records, object.c); a compiled
+ * form left over from before an edit would draw the old calls. */
+#define CALLS_TO_COMPILE 6
+
+static void call_often(Object id)
+{
+    for (int i = 0; i < CALLS_TO_COMPILE; i++)
+        callobj(id);
+}
+
 /* A flat triangle of colour col with its corners at (x0, y0) and
  * (x0 + size, y0), (x0, y0 + size). */
 static void triangle(const float col[3], float x0, float y0, float size)
@@ -128,10 +139,12 @@ static void callobj_draws_what_immediate_mode_draws(void)
     closeobj();
     CHECK(fx_count_not(BLACK_PX) == lit, "drawn while recording");
     blank();
-    callobj(1);                 /* compiles */
+    callobj(1);                 /* the records */
     first = snapshot();
     blank();
-    callobj(1);                 /* replays the compiled form */
+    call_often(1);              /* compiles, and replays that */
+    blank();
+    callobj(1);                 /* the compiled form again */
     again = snapshot();
     for (long i = 0; i < W * H; i++) {
         differ_first += first[i] != immediate[i];
@@ -141,9 +154,9 @@ static void callobj_draws_what_immediate_mode_draws(void)
     CHECK(fx_distinct(0, 0, W - 1, H - 1, NULL) > 10,
           "the lit scene is not shaded (%d colours)",
           fx_distinct(0, 0, W - 1, H - 1, NULL));
-    CHECK(differ_first == 0, "first callobj: %ld pixels differ from "
+    CHECK(differ_first == 0, "callobj of the records: %ld pixels differ from "
           "immediate mode", differ_first);
-    CHECK(differ_again == 0, "second callobj: %ld pixels differ from "
+    CHECK(differ_again == 0, "compiled callobj: %ld pixels differ from "
           "immediate mode", differ_again);
     free(immediate);
     free(first);
@@ -168,7 +181,7 @@ static void make_tagged(void)
 static void redraw(void)
 {
     blank();
-    callobj(2);
+    call_often(2);
 }
 
 static void objreplace_after_callobj_changes_the_drawing(void)
@@ -243,13 +256,13 @@ static void makeobj_anew_after_callobj(void)
     triangle(red, 4, 4, 12);
     closeobj();
     blank();
-    callobj(3);
+    call_often(3);
     CHECK(fx_pixel(6, 6) == PX_RED, "first: %08x", fx_pixel(6, 6));
     makeobj(3);                 /* makeobj(3G): emptied, recorded anew */
     triangle(green, 24, 24, 12);
     closeobj();
     blank();
-    callobj(3);
+    call_often(3);
     CHECK(fx_pixel(6, 6) == BLACK_PX, "old calls replayed: %08x",
           fx_pixel(6, 6));
     CHECK(fx_pixel(26, 26) == PX_GREEN, "new calls: %08x", fx_pixel(26, 26));
@@ -266,8 +279,7 @@ static void bbox2_ahead_of_a_run_skips_it(void)
     triangle(green, 24, 24, 12);
     closeobj();
     blank();
-    callobj(4);
-    callobj(4);
+    call_often(4);
     CHECK(fx_pixel(6, 6) == PX_RED, "before the box: %08x", fx_pixel(6, 6));
     CHECK(fx_pixel(26, 26) == BLACK_PX, "culled run drawn: %08x",
           fx_pixel(26, 26));
@@ -287,8 +299,7 @@ static void nested_objects_keep_their_order(void)
     triangle(blue, 30, 30, 12);
     closeobj();
     blank();
-    callobj(6);
-    callobj(6);
+    call_often(6);
     CHECK(fx_pixel(6, 6) == PX_GREEN, "nested object not last: %08x",
           fx_pixel(6, 6));
     CHECK(fx_pixel(32, 32) == PX_BLUE, "run after the nested call: %08x",
@@ -297,7 +308,7 @@ static void nested_objects_keep_their_order(void)
     makeobj(5);
     closeobj();
     blank();
-    callobj(6);
+    call_often(6);
     CHECK(fx_pixel(6, 6) == PX_RED, "emptied inner object still drawn: "
           "%08x", fx_pixel(6, 6));
     delobj(6);

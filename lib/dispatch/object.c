@@ -12,7 +12,8 @@
  * whatever is edited around it.
  *
  * callobj (ops.c) replays an object from its compiled form, built here
- * from the records at the first callobj after they changed: the runs of
+ * from the records once it has been called a few times since they last
+ * changed (igl_object_compiled): the runs of
  * bgn/end, vertex, normal and colour calls, which are nearly all of a
  * ship's calls, are decoded once into packed arrays; every other record
  * stays an op executed as immediate mode executes it.  The same handlers
@@ -72,6 +73,7 @@ void igl_object_remove(struct igl_context *c, struct igl_object *o)
 
 static void forget_compiled(struct igl_object *o)
 {
+    o->called_since_change = 0;
     if (!o->compiled)
         return;
     free(o->compiled->steps);
@@ -173,88 +175,104 @@ oom:
 
 /* ---- the compiled form ------------------------------------------------ */
 
-/* The packed form of op, or -1 when op is not one of a run's calls. */
-static int pack(const struct igl_op *op, struct igl_packed_call *p)
+/* Whether op is one of the calls a run packs. */
+static int packable(const struct igl_op *op)
 {
-    memset(p, 0, sizeof *p);
     switch (op->code) {
     case IGL_OP_BEGIN:
-        p->kind = IGL_PACKED_BEGIN;
-        p->arg = (int)op->a[0].i;
-        /* a primitive beyond int is refused by the handler either way */
-        return op->a[0].i == p->arg ? 0 : -1;
     case IGL_OP_END:
-        p->kind = IGL_PACKED_END;
-        p->arg = (int)op->a[0].i;
-        return op->a[0].i == p->arg ? 0 : -1;
     case IGL_OP_VERTEX:
-        p->kind = IGL_PACKED_VERTEX;
-        for (int k = 0; k < 4; k++)
-            p->v[k] = op->a[k].f;
-        return 0;
     case IGL_OP_NORMAL:
-        p->kind = IGL_PACKED_NORMAL;
-        for (int k = 0; k < 3; k++)
-            p->v[k] = op->a[k].f;
-        return 0;
     case IGL_OP_COLOR:
-        p->kind = IGL_PACKED_COLOR;
-        for (int k = 0; k < 4; k++)
-            p->v[k] = op->a[k].f;
-        p->arg = (int)op->a[4].i;
-        return op->a[4].i == p->arg ? 0 : -1;
+        return 1;
     default:
-        return -1;
+        return 0;
     }
 }
 
+/* The packed form of a packable op. */
+static struct igl_packed_call pack(const struct igl_op *op)
+{
+    struct igl_packed_call p = { .kind = IGL_PACKED_COLOR };
+    switch (op->code) {
+    case IGL_OP_BEGIN:
+    case IGL_OP_END:
+        p.kind = op->code == IGL_OP_BEGIN ? IGL_PACKED_BEGIN : IGL_PACKED_END;
+        p.arg = op->a[0].i;
+        return p;
+    case IGL_OP_NORMAL:
+        p.kind = IGL_PACKED_NORMAL;
+        for (int k = 0; k < 3; k++)
+            p.v[k] = op->a[k].f;
+        return p;
+    case IGL_OP_VERTEX:
+        p.kind = IGL_PACKED_VERTEX;
+        break;
+    default:                    /* IGL_OP_COLOR */
+        p.arg = op->a[4].i;
+        break;
+    }
+    for (int k = 0; k < 4; k++)
+        p.v[k] = op->a[k].f;
+    return p;
+}
+
+/* Two passes over the records: the first counts the steps and the
+ * packed calls, so the second writes them into arrays of their final
+ * size. */
 static struct igl_compiled *compile(const struct igl_object *o)
 {
     struct igl_compiled *k = calloc(1, sizeof *k);
-    size_t steps_cap = 0, calls_cap = 0;
+    long nsteps = 0, ncalls = 0;
+    int in_run = 0;
     if (!k)
         return NULL;
     for (long i = 0; i < o->n; i++) {
-        struct igl_packed_call p;
-        struct igl_compiled_step *last =
-            k->nsteps > 0 ? &k->steps[k->nsteps - 1] : NULL;
-        int packed = pack(&o->recs[i].op, &p) == 0;
-        if (packed) {
-            struct igl_packed_call *calls =
-                igl_grow(k->calls, &calls_cap, (size_t)k->ncalls + 1,
-                         sizeof *calls);
-            if (!calls)
-                goto oom;
-            k->calls = calls;
-            k->calls[k->ncalls] = p;
-        }
-        if (packed && last && last->ncalls > 0) {
-            last->ncalls++;     /* the run goes on */
+        int packed = packable(&o->recs[i].op);
+        nsteps += !(packed && in_run);
+        ncalls += packed;
+        in_run = packed;
+    }
+    k->steps = malloc(sizeof *k->steps * (size_t)(nsteps ? nsteps : 1));
+    k->calls = malloc(sizeof *k->calls * (size_t)(ncalls ? ncalls : 1));
+    if (!k->steps || !k->calls) {
+        free(k->steps);
+        free(k->calls);
+        free(k);
+        return NULL;
+    }
+    in_run = 0;
+    for (long i = 0; i < o->n; i++) {
+        const struct igl_op *op = &o->recs[i].op;
+        int packed = packable(op);
+        if (packed)
+            k->calls[k->ncalls] = pack(op);
+        if (packed && in_run) {
+            k->steps[k->nsteps - 1].ncalls++;   /* the run goes on */
         } else {
-            struct igl_compiled_step *steps =
-                igl_grow(k->steps, &steps_cap, (size_t)k->nsteps + 1,
-                         sizeof *steps);
-            if (!steps)
-                goto oom;
-            k->steps = steps;
-            k->steps[k->nsteps].rec = i;
-            k->steps[k->nsteps].first = k->ncalls;
-            k->steps[k->nsteps].ncalls = packed;
-            k->nsteps++;
+            struct igl_compiled_step *step = &k->steps[k->nsteps++];
+            step->rec = i;
+            step->first = k->ncalls;
+            step->ncalls = packed;
         }
         k->ncalls += packed;
+        in_run = packed;
     }
     return k;
-oom:
-    free(k->steps);
-    free(k->calls);
-    free(k);
-    return NULL;
 }
+
+/* Compiled at the COMPILE_AFTER + 1st callobj after a change.  The
+ * compile costs about what three to four replays of the records save
+ * (docs/design.md, "Display lists compiled, and the cost of a call"),
+ * so an object called only a few times, as in a one-frame render,
+ * replays its records and never pays for it. */
+#define COMPILE_AFTER 3
 
 const struct igl_compiled *igl_object_compiled(struct igl_object *o)
 {
-    if (!o->compiled)
+    if (!o->compiled && o->called_since_change >= COMPILE_AFTER)
         o->compiled = compile(o);
+    if (o->called_since_change < COMPILE_AFTER)
+        o->called_since_change++;
     return o->compiled;
 }

@@ -25,7 +25,7 @@ struct igl_record {
 };
 
 /* One call of a run of a compiled object (below), decoded: the calls
- * the vertex path makes most, packed small (24 bytes against an op's
+ * the vertex path makes most, packed small (32 bytes against an op's
  * 88) and replayed by a switch calling the handler directly. */
 enum igl_packed_kind { IGL_PACKED_BEGIN, IGL_PACKED_END, IGL_PACKED_VERTEX,
                        IGL_PACKED_NORMAL, IGL_PACKED_COLOR };
@@ -33,7 +33,7 @@ enum igl_packed_kind { IGL_PACKED_BEGIN, IGL_PACKED_END, IGL_PACKED_VERTEX,
 struct igl_packed_call {
     float v[4];                 /* VERTEX x y z w, NORMAL x y z, COLOR rgba */
     int kind;                   /* enum igl_packed_kind */
-    int arg;                    /* BEGIN/END: the primitive; COLOR: the call */
+    long arg;                   /* BEGIN/END: the primitive; COLOR: the call */
 };
 
 /* A step of a compiled object: record rec executed as it was recorded
@@ -44,8 +44,9 @@ struct igl_compiled_step {
 };
 
 /* What callobj replays: the records in order, their runs of begin, end,
- * vertex, normal and colour calls packed.  Built at the first callobj
- * after the object last changed; any change to its records frees it. */
+ * vertex, normal and colour calls packed.  Built once the object has
+ * been called a few times since it last changed (until then callobj
+ * replays the records); any change to its records frees it. */
 struct igl_compiled {
     struct igl_compiled_step *steps;
     long nsteps;
@@ -61,7 +62,9 @@ struct igl_object {
     long at;                    /* editing: records go in before this one */
     int replacing;              /* objreplace: new records overwrite */
     int calling;                /* being replayed by callobj */
-    struct igl_compiled *compiled;      /* or NULL until the next callobj */
+    struct igl_compiled *compiled;      /* or NULL (see below) */
+    int called_since_change;    /* callobjs since the records changed, up
+                                   to the count that compiles (object.c) */
 };
 
 /* Every object of the process (IRIS GL's objects are not per window). */
@@ -97,8 +100,9 @@ void igl_object_free_records(struct igl_object *o, long from, long to);
  * o has no such tag. */
 long igl_object_tag_index(const struct igl_object *o, Tag t);
 
-/* o's compiled form, built now if o changed since the last one; NULL
- * when there was no memory for it (the records are replayed instead). */
+/* o's compiled form for this callobj, built now when o has been called
+ * often enough since it last changed; NULL before that, or when there
+ * was no memory for it: the records are replayed instead. */
 const struct igl_compiled *igl_object_compiled(struct igl_object *o);
 
 #endif
