@@ -175,6 +175,15 @@ oom:
 
 /* ---- the compiled form ------------------------------------------------ */
 
+/* Gives back the unused end of an array of n elements (kept as it is
+ * when realloc cannot). */
+static void trim(void **array, size_t elem, long n)
+{
+    void *smaller = realloc(*array, elem * (size_t)(n > 0 ? n : 1));
+    if (smaller)
+        *array = smaller;
+}
+
 /* Whether op is one of the calls a run packs. */
 static int packable(const struct igl_op *op)
 {
@@ -217,31 +226,23 @@ static struct igl_packed_call pack(const struct igl_op *op)
     return p;
 }
 
-/* Two passes over the records: the first counts the steps and the
- * packed calls, so the second writes them into arrays of their final
- * size. */
+/* One pass over the records into arrays of one entry per record (the
+ * most there can be), trimmed afterwards. */
 static struct igl_compiled *compile(const struct igl_object *o)
 {
     struct igl_compiled *k = calloc(1, sizeof *k);
-    long nsteps = 0, ncalls = 0;
+    size_t most = o->n > 0 ? (size_t)o->n : 1;
     int in_run = 0;
     if (!k)
         return NULL;
-    for (long i = 0; i < o->n; i++) {
-        int packed = packable(&o->recs[i].op);
-        nsteps += !(packed && in_run);
-        ncalls += packed;
-        in_run = packed;
-    }
-    k->steps = malloc(sizeof *k->steps * (size_t)(nsteps ? nsteps : 1));
-    k->calls = malloc(sizeof *k->calls * (size_t)(ncalls ? ncalls : 1));
+    k->steps = malloc(sizeof *k->steps * most);
+    k->calls = malloc(sizeof *k->calls * most);
     if (!k->steps || !k->calls) {
         free(k->steps);
         free(k->calls);
         free(k);
         return NULL;
     }
-    in_run = 0;
     for (long i = 0; i < o->n; i++) {
         const struct igl_op *op = &o->recs[i].op;
         int packed = packable(op);
@@ -258,14 +259,17 @@ static struct igl_compiled *compile(const struct igl_object *o)
         k->ncalls += packed;
         in_run = packed;
     }
+    trim((void **)&k->steps, sizeof *k->steps, k->nsteps);
+    trim((void **)&k->calls, sizeof *k->calls, k->ncalls);
     return k;
 }
 
 /* Compiled at the COMPILE_AFTER + 1st callobj after a change.  The
- * compile costs about what three to four replays of the records save
- * (docs/design.md, "Display lists compiled, and the cost of a call"),
- * so an object called only a few times, as in a one-frame render,
- * replays its records and never pays for it. */
+ * compile costs about what three replays of the records save (about 34
+ * instructions a record, against 11 saved a call replayed; docs/design.md,
+ * "Display lists compiled, and the cost of a call"), so an object
+ * called only a few times, as in a one-frame render, replays its
+ * records and never pays for it. */
 #define COMPILE_AFTER 3
 
 const struct igl_compiled *igl_object_compiled(struct igl_object *o)
