@@ -175,13 +175,12 @@ oom:
 
 /* ---- the compiled form ------------------------------------------------ */
 
-/* Gives back the unused end of an array of n elements (kept as it is
- * when realloc cannot). */
-static void trim(void **array, size_t elem, long n)
+/* array given back its unused end: its first n elements of elem bytes
+ * (array itself when realloc cannot). */
+static void *trimmed(void *array, size_t elem, long n)
 {
-    void *smaller = realloc(*array, elem * (size_t)(n > 0 ? n : 1));
-    if (smaller)
-        *array = smaller;
+    void *smaller = realloc(array, elem * (size_t)(n > 0 ? n : 1));
+    return smaller ? smaller : array;
 }
 
 /* Whether op is one of the calls a run packs. */
@@ -259,8 +258,8 @@ static struct igl_compiled *compile(const struct igl_object *o)
         k->ncalls += packed;
         in_run = packed;
     }
-    trim((void **)&k->steps, sizeof *k->steps, k->nsteps);
-    trim((void **)&k->calls, sizeof *k->calls, k->ncalls);
+    k->steps = trimmed(k->steps, sizeof *k->steps, k->nsteps);
+    k->calls = trimmed(k->calls, sizeof *k->calls, k->ncalls);
     return k;
 }
 

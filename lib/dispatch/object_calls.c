@@ -10,7 +10,6 @@
 #include "object.h"
 
 #include <stdlib.h>
-#include <string.h>
 
 #include "context.h"
 

@@ -11,7 +11,6 @@
  */
 #include "object.h"
 
-#include <stdlib.h>
 #include <string.h>
 
 #include "context.h"
