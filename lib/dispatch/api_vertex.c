@@ -78,9 +78,11 @@ void endclosedline(void) { end(IGL_PRIM_CLOSEDLINE); }
 void bgnpoint(void) { begin(IGL_PRIM_POINT); }
 void endpoint(void) { end(IGL_PRIM_POINT); }
 
-static void vertexf(float x, float y, float z, float w)
+/* The float forms take the context before they read their array, so
+ * only the array's address, not its floats, waits across igl_context. */
+static void vertex_in(struct igl_context *c, float x, float y, float z,
+                      float w)
 {
-    struct igl_context *c = igl_context();
     if (igl_immediate(c))
         igl_prim_vertex(c, x, y, z, w);
     else
@@ -91,39 +93,50 @@ static void vertexf(float x, float y, float z, float w)
  * have: a long beyond 2^24 rounds once, to the float nearest its double. */
 static void vertex(double x, double y, double z, double w)
 {
-    vertexf((float)x, (float)y, (float)z, (float)w);
+    vertex_in(igl_context(), (float)x, (float)y, (float)z, (float)w);
 }
 
 void v2d(const double v[2]) { vertex(v[0], v[1], 0, 1); }
-void v2f(const float v[2]) { vertexf(v[0], v[1], 0, 1); }
+void v2f(const float v[2])
+{
+    struct igl_context *c = igl_context();
+    vertex_in(c, v[0], v[1], 0, 1);
+}
 void v2i(const long v[2]) { vertex((double)v[0], (double)v[1], 0, 1); }
 void v2s(const short v[2]) { vertex(v[0], v[1], 0, 1); }
 void v3d(const double v[3]) { vertex(v[0], v[1], v[2], 1); }
-void v3f(const float v[3]) { vertexf(v[0], v[1], v[2], 1); }
+void v3f(const float v[3])
+{
+    struct igl_context *c = igl_context();
+    vertex_in(c, v[0], v[1], v[2], 1);
+}
 void v3i(const long v[3])
 {
     vertex((double)v[0], (double)v[1], (double)v[2], 1);
 }
 void v3s(const short v[3]) { vertex(v[0], v[1], v[2], 1); }
 void v4d(const double v[4]) { vertex(v[0], v[1], v[2], v[3]); }
-void v4f(const float v[4]) { vertexf(v[0], v[1], v[2], v[3]); }
+void v4f(const float v[4])
+{
+    struct igl_context *c = igl_context();
+    vertex_in(c, v[0], v[1], v[2], v[3]);
+}
 void v4i(const long v[4])
 {
     vertex((double)v[0], (double)v[1], (double)v[2], (double)v[3]);
 }
 void v4s(const short v[4]) { vertex(v[0], v[1], v[2], v[3]); }
 
-static void normal3(float x, float y, float z)
+static void normal_in(struct igl_context *c, const float n[3])
 {
-    struct igl_context *c = igl_context();
     if (igl_immediate(c))
-        igl_prim_normal(c, x, y, z);
+        igl_prim_normal(c, n[0], n[1], n[2]);
     else
-        submit_floats(c, IGL_OP_NORMAL, x, y, z, 0, 3);
+        submit_floats(c, IGL_OP_NORMAL, n[0], n[1], n[2], 0, 3);
 }
 
-void n3f(const float n[3]) { normal3(n[0], n[1], n[2]); }
-void normal(const Coord n[3]) { normal3(n[0], n[1], n[2]); }
+void n3f(const float n[3]) { normal_in(igl_context(), n); }
+void normal(const Coord n[3]) { normal_in(igl_context(), n); }
 
 /* ---- colour ------------------------------------------------------------ */
 
@@ -139,13 +152,18 @@ static void submit_rgba(struct igl_context *c, float r, float g, float b,
     igl_submit(c, &op);
 }
 
-static void rgba(float r, float g, float b, float a, enum igl_color_call call)
+static void rgba_in(struct igl_context *c, float r, float g, float b,
+                    float a, enum igl_color_call call)
 {
-    struct igl_context *c = igl_context();
     if (igl_immediate(c))
         igl_color_rgba(c, r, g, b, a, call);
     else
         submit_rgba(c, r, g, b, a, call);
+}
+
+static void rgba(float r, float g, float b, float a, enum igl_color_call call)
+{
+    rgba_in(igl_context(), r, g, b, a, call);
 }
 
 void cpack(unsigned long abgr)
@@ -156,8 +174,16 @@ void cpack(unsigned long abgr)
          (float)((abgr >> 24) & 0xff) / 255.0f, IGL_CPACK);
 }
 
-void c3f(const float c[3]) { rgba(c[0], c[1], c[2], 1.0f, IGL_C3F); }
-void c4f(const float c[4]) { rgba(c[0], c[1], c[2], c[3], IGL_C4F); }
+void c3f(const float c[3])
+{
+    struct igl_context *ctx = igl_context();
+    rgba_in(ctx, c[0], c[1], c[2], 1.0f, IGL_C3F);
+}
+void c4f(const float c[4])
+{
+    struct igl_context *ctx = igl_context();
+    rgba_in(ctx, c[0], c[1], c[2], c[3], IGL_C4F);
+}
 /* The integer forms take 0..255 per component. */
 void c3i(const long c[3])
 {
