@@ -25,6 +25,7 @@
 #include "irisgl.h"
 #include "light_state.h"
 #include "menu.h"
+#include "object.h"
 #include "output.h"
 #include "raster.h"
 #include "route.h"
@@ -213,22 +214,6 @@ struct igl_window {
     struct igl_shown *shown;    /* its desktop window (display_sdl.c) */
 };
 
-
-/* ---- display lists --------------------------------------------------- */
-
-/* One recorded call (object.c). */
-struct igl_record;
-
-struct igl_object {
-    Object id;
-    struct igl_record *recs;    /* recorded calls, in order (object.h) */
-    long n;
-    size_t cap;
-    long at;                    /* editing: records go in before this one */
-    int replacing;              /* objreplace: new records overwrite */
-    int calling;                /* being replayed by callobj */
-};
-
 struct igl_select;
 struct igl_fonts;
 struct igl_curve_bases;
@@ -263,13 +248,7 @@ struct igl_context {
     struct igl_curve_bases *bases;      /* NULL until defbasis */
     struct igl_nurbs *nurbs;            /* NULL until a NURBS call */
 
-    struct igl_object *objects;
-    long nobjects;
-    size_t objects_cap;
-    struct igl_object *recording;       /* object open in makeobj */
-    Object next_genobj;                 /* genobj's running counter */
-    int replay_depth;
-    int replay_abandoned;               /* unwinding a runaway callobj */
+    struct igl_objects objects;         /* display lists (object.h) */
 
     /* where primitives go, picking, selection and feedback, the name
      * stack, hit codes (route.h) */

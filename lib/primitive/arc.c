@@ -170,7 +170,7 @@ void igl_arc_bbox2(struct igl_context *c, float xmin, float ymin, float x1,
     const struct igl_rect *v;
     if (!w)
         return;
-    if (c->replay_depth == 0)
+    if (c->objects.replay_depth == 0)
         return;                 /* outside an object there is no "rest" */
     igl_matrix_update(&w->st.m);
     for (int i = 0; i < 4; i++) {

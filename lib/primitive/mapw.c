@@ -10,13 +10,14 @@
 
 #include "matrix.h"
 #include "object.h"
+#include "ops.h"
 #include "primitive.h"
 
 void screenspace(void)
 {
     struct igl_context *c = igl_context();
     long x, y;
-    if (c->recording) {
+    if (c->objects.recording) {
         igl_warn(c, "screenspace", "available only in immediate mode "
                  "(ignored)");
         return;
@@ -47,7 +48,7 @@ static int unproject(struct igl_context *c, const char *call, Object vobj,
     int ok;
     if (!w)
         return -1;
-    if (c->recording) {
+    if (c->objects.recording) {
         igl_warn(c, call, "available only in immediate mode (ignored)");
         return -1;
     }
