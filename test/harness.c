@@ -6,7 +6,7 @@
 #include "harness.h"
 
 #include "base.h"
-#include "context.h"
+#include "warn.h"
 
 #include <dirent.h>
 #include <png.h>
@@ -28,7 +28,7 @@ void test_run(const char *name, test_fn fn)
     current_name = name;
     current_failed = 0;
     /* Each case sees every warning afresh, whatever ran before it. */
-    igl_warnings_forget(igl_context());
+    igl_warnings_forget_all();
     fn();
     if (current_failed) {
         printf("not ok - %s\n", name);

@@ -68,6 +68,11 @@ long irisgl_warning_count(void)
     return igl_warnings_count(igl_context());
 }
 
+void igl_warnings_forget_all(void)
+{
+    igl_warnings_forget(igl_context());
+}
+
 /* The release the library was built as (the header it was compiled with). */
 const char *irisgl_version(void)
 {

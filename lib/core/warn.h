@@ -61,6 +61,11 @@ int igl_env_long(struct igl_context *c, const char *name, long min, long max,
  * tests call it before every case, so no case depends on another). */
 void igl_warnings_forget(struct igl_context *c);
 
+/* The same for the process's context, for callers that hold none (the
+ * test harness and the fuzz targets); defined in context.c, which owns
+ * the context. */
+void igl_warnings_forget_all(void);
+
 /* The handler that receives each printed warning (NULL: stderr), and
  * the count of warnings so far: irisgl_set_warning_handler's and
  * irisgl_warning_count's work. */

@@ -9,7 +9,7 @@
  * under it.  The library reports each kind of warning once; every input
  * starts with none reported, so each input can provoke every handler.
  */
-#include "context.h"
+#include "warn.h"
 
 struct input;
 static void reenter_setup(struct input *in);
@@ -38,6 +38,6 @@ static void call_back(const char *msg, void *user)
 
 static void reenter_setup(struct input *in)
 {
-    igl_warnings_forget(igl_context());
+    igl_warnings_forget_all();
     irisgl_set_warning_handler(call_back, in);
 }
