@@ -639,3 +639,17 @@ void fx_check_mat(const char *file, int line, const Matrix got,
         }
     }
 }
+
+int fx_zpasses(long func, long in, long stored)
+{
+    switch (func) {
+    case ZF_NEVER: return 0;
+    case ZF_LESS: return in < stored;
+    case ZF_EQUAL: return in == stored;
+    case ZF_LEQUAL: return in <= stored;
+    case ZF_GREATER: return in > stored;
+    case ZF_NOTEQUAL: return in != stored;
+    case ZF_GEQUAL: return in >= stored;
+    default: return 1;
+    }
+}

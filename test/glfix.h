@@ -220,4 +220,9 @@ void fx_project(const fx_mat mv, const fx_mat pr, int w, int h,
 void fx_check_mat(const char *file, int line, const Matrix got,
                   const fx_mat want, double tol, const char *what);
 
+/* Whether a fragment at depth in passes zfunction(func) over the stored
+ * depth stored, as zfunction(3G) words each function (ZF_ALWAYS and
+ * anything unknown pass). */
+int fx_zpasses(long func, long in, long stored);
+
 #endif

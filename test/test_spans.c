@@ -63,20 +63,6 @@ static void draw_span(int n, int gouraud)
     endpolygon();
 }
 
-static int z_expected(long func, int in, int stored)
-{
-    switch (func) {
-    case ZF_NEVER: return 0;
-    case ZF_LESS: return in < stored;
-    case ZF_EQUAL: return in == stored;
-    case ZF_LEQUAL: return in <= stored;
-    case ZF_GREATER: return in > stored;
-    case ZF_NOTEQUAL: return in != stored;
-    case ZF_GEQUAL: return in >= stored;
-    default: return 1;
-    }
-}
-
 /* The z the span's pixels get (read back from a ZF_ALWAYS draw). */
 static int incoming_z(int n, int gouraud)
 {
@@ -121,7 +107,7 @@ static void zfunction_on_every_span_loop(void)
                     for (int x = 0; x < W; x++) {
                         int i = ROW * W + x, stored = zin + (i % 3) - 1;
                         int inside = x >= X0 && x < X0 + n;
-                        int want = inside && z_expected(func, zin, stored);
+                        int want = inside && fx_zpasses(func, zin, stored);
                         int drawn = f.front[i] != BG;
                         int want_z = want ? zin : stored;
                         if (drawn != want || f.z[i] != want_z) {

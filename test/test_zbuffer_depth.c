@@ -156,20 +156,6 @@ static void zbuffer_order_independence(void)
 
 /* ---- zfunction ------------------------------------------------------------- */
 
-static int zpass(long func, long in, long stored)
-{
-    switch (func) {
-    case ZF_NEVER: return 0;
-    case ZF_LESS: return in < stored;
-    case ZF_EQUAL: return in == stored;
-    case ZF_LEQUAL: return in <= stored;
-    case ZF_GREATER: return in > stored;
-    case ZF_NOTEQUAL: return in != stored;
-    case ZF_GEQUAL: return in >= stored;
-    default: return 1;
-    }
-}
-
 /* A (x 4..27, y 4..27) drawn first with ZF_LEQUAL, then B (x 16..39,
  * y 16..39) with the mode under test, nearer, level or farther.  With
  * both = 1 the window is double-buffered drawing into front and back
@@ -201,7 +187,8 @@ static void zfunction_case(int both)
           "farther (%ld %ld %ld vs %ld)", zbv[0], zbv[1], zbv[2], za);
     for (long f = ZF_NEVER; f <= ZF_ALWAYS; f++)
         for (int r = 0; r < 3; r++) {
-            int over = zpass(f, zbv[r], za), alone = zpass(f, zbv[r], zmax);
+            int over = fx_zpasses(f, zbv[r], za);
+            int alone = fx_zpasses(f, zbv[r], zmax);
             irisgl_framebuffer fb;
             long z_over, z_alone;
             zfunction(ZF_LEQUAL);
