@@ -15,6 +15,11 @@
 .PHONY: bench bench-quick figures bench-build speed-table
 
 BENCH_DIR     := $(BUILD)/bench
+# bench_util.c refers to irisgl_set_threads and irisgl_get_threads weakly
+# (so the bench also runs against a library without them); a weak
+# reference pulls no member out of a static archive, so the link asks
+# for them by name.
+BENCH_LDFLAGS := -Wl,-u,irisgl_set_threads -Wl,-u,irisgl_get_threads
 BENCH_RESULTS ?= bench/results
 FIGURES_DIR   ?= out/figures
 BENCH_COMMON_OBJ := $(BENCH_DIR)/bench_util.o $(BENCH_DIR)/strokefont.o \
@@ -37,15 +42,15 @@ $(BENCH_DIR)/%.o: bench/%.c
 
 $(BENCH_DIR)/polyrate: $(BENCH_DIR)/polyrate.o $(BENCH_DIR)/chart.o \
         $(BENCH_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
 $(BENCH_DIR)/scenerate: $(BENCH_DIR)/scenerate.o $(BENCH_COMMON_OBJ) \
         $(CMD_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
 $(BENCH_DIR)/figures: $(BENCH_DIR)/figures.o \
         $(FIGURE_SRC:bench/%.c=$(BENCH_DIR)/%.o) $(BENCH_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
 BENCH_NO_SCENE := echo "bench: no cmd/scene.c yet: thesis-scene bench skipped"
 
@@ -104,7 +109,7 @@ $(BENCH_DIR)/sbs_mesa_osmesa.o: bench/sbs_mesa.c
 
 $(BENCH_DIR)/sidebyside $(BENCH_DIR)/sweep: $(BENCH_DIR)/%: $(BENCH_DIR)/%.o \
         $(SBS_OBJ) $(BENCH_COMMON_OBJ) $(CMD_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS) \
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS) \
 	    $(OSMESA_LIBS)
 
 .PHONY: bench-mesa bench-mesa-run bench-sweep
@@ -127,7 +132,7 @@ bench-sweep: $(BENCH_DIR)/sweep
 
 .PHONY: bench-cliffs
 $(BENCH_DIR)/cliffs: $(BENCH_DIR)/cliffs.o $(BENCH_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(LIB_LIBS)
 
 bench-cliffs: $(BENCH_DIR)/cliffs
 	$(BENCH_DIR)/cliffs
@@ -140,7 +145,7 @@ bench-cliffs: $(BENCH_DIR)/cliffs
 $(BENCH_DIR)/aisrate: $(BENCH_DIR)/aisrate.o \
         $(IRISRENDER_OBJ) \
         $(BENCH_COMMON_OBJ) $(CMD_COMMON_OBJ) $(LIB_A)
-	$(CC) $(ALL_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(JSONC_LIBS) \
+	$(CC) $(ALL_LDFLAGS) $(BENCH_LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_A) $(JSONC_LIBS) \
 	    $(LIB_LIBS)
 bench-build: $(BENCH_DIR)/aisrate
 TEST_EXTRA += $(BENCH_DIR)/aisrate

@@ -59,6 +59,20 @@ for p in polyrate scenerate figures sidebyside sweep aisrate; do
         sh -c "[ $rc -eq 2 ] && grep -q '^$p: ' '$T/err'"
 done
 
+# the benches set the drawing threads themselves: the library's
+# irisgl_set_threads is linked into them although they refer to it only
+# weakly (mk/bench.mk), so a thread count is a real one
+for p in sidebyside sweep; do
+    if nm "$BUILD/bench/$p" 2>/dev/null |
+       grep -qE ' T irisgl_(set|get)_threads$' &&
+       [ "$(nm "$BUILD/bench/$p" | grep -cE ' T irisgl_(set|get)_threads$')" -eq 2 ]; then
+        ok "$p has the library's thread calls linked in"
+    else
+        notok "$p has the library's thread calls linked in" \
+            "nm $BUILD/bench/$p shows no irisgl_set_threads/irisgl_get_threads"
+    fi
+done
+
 # make clean removes what make made and leaves the user's out/ renders
 mkdir -p "$T/tree/out/figures"
 cp -R Makefile mk "$T/tree/"
