@@ -2,7 +2,7 @@
 /*
  * fragment.c - what happens to each fragment besides its colour and depth:
  * write masks, logic operations, line styles and polygon patterns (the
- * recorded calls' handlers; the immediate calls are fragment_api.c's),
+ * recorded calls' handlers; the immediate calls are fragment_calls.c's),
  * and the raster mode every primitive is drawn with.
  *
  * Write masks and logic ops act bitwise on the stored 32-bit value in

@@ -3,7 +3,7 @@
  * fragment_tables.h - the fragment stage's tables shared by all windows:
  * deflinestyle(3G)'s line styles and defpattern(3G)'s patterns (entry 0
  * of each is solid and never stored).  The context embeds them
- * (c->fragment); fragment.c and fragment_api.c read and fill them.
+ * (c->fragment); fragment.c and fragment_calls.c read and fill them.
  */
 #ifndef IGL_FRAGMENT_TABLES_H
 #define IGL_FRAGMENT_TABLES_H

@@ -13,7 +13,7 @@
  * Colour-map windows store indices: the normal planes' index goes through
  * the colour map (or the small map setmap chose, in multimap mode) here,
  * and only here.  The calls that set the modes and planes are in
- * planes_api.c; this file is what the other stages call.
+ * planes_calls.c; this file is what the other stages call.
  */
 #include "planes.h"
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * planes_api.c - the IRIS GL calls of the drawing modes and system
+ * planes_calls.c - the IRIS GL calls of the drawing modes and system
  * planes (drawmode(3G), pupmode, endpupmode, pupcolor, getdrawmode,
  * overlay(3G), underlay(3G)) and the library's irisgl_rgba; planes.c
  * keeps the planes themselves, which the other stages call.

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * fragment_api.c - the fragment stage's immediate IRIS GL calls: the
+ * fragment_calls.c - the fragment stage's immediate IRIS GL calls: the
  * queries of write masks, line styles and patterns, the tables'
  * definitions (deflinestyle(3G), defpattern(3G)) and the smoothing calls
  * the IRIS-4D/70G does not have.  fragment.c keeps the state's handlers
