@@ -6,7 +6,7 @@
  * ends (pick, gselect and feedback take the selection sink, select.c;
  * otherwise the draw sink, draw_sink.c), not per primitive.  Also the
  * route's state as the context embeds it: the selection modes, the name
- * stack, picksize, gethitcode's bits, bbox2's culling flag and gentag's
+ * stack, picksize, bbox2's culling flag and gentag's
  * counter; and the work areas the pipeline reuses.
  *
  * This header does not include context.h (context.h embeds struct
@@ -60,7 +60,6 @@ struct igl_route {
     struct igl_select *select;          /* NULL when rendering */
     struct igl_names names;
     short pick_size[2];                 /* picksize; 0 = the default */
-    long hitcode;                       /* gethitcode's clipping bits */
     int bbox_culled;                    /* bbox2 ended the object's replay */
     Tag next_gentag;                    /* gentag's running counter */
 };

@@ -265,11 +265,15 @@ static void sink_point(struct igl_context *c, struct igl_window *w,
  * outcode bits (clip.h), ORed over every vertex the clipper sees while
  * picking or selecting (clearhitcode(3G): "in picking and selecting
  * modes").  The planes are the view volume's: picking's narrow region is
- * tested in window coordinates here, not by the clippers. */
+ * tested in window coordinates here, not by the clippers.  No other
+ * file reads the bits, so this file keeps them, for the process as the
+ * context is; they outlast the modes until clearhitcode. */
+static long hit_bits;
+
 static void note_clip(struct igl_context *c, const float clip[4])
 {
     if (c->route.select && c->route.select->mode != MODE_FEEDBACK)
-        c->route.hitcode |= (long)(igl_clip_outcode(clip) & 0x3fu);
+        hit_bits |= (long)(igl_clip_outcode(clip) & 0x3fu);
 }
 
 /* Pick, gselect and feedback all take this sink: nothing is drawn. */
@@ -462,8 +466,8 @@ void xfpt4s(Scoord x, Scoord y, Scoord z, Scoord w)
 /* ---- hit codes --------------------------------------------------------- */
 
 /* gethitcode(3G), clearhitcode(3G): the bits note_clip gathers. */
-long gethitcode(void) { return igl_context()->route.hitcode; }
-void clearhitcode(void) { igl_context()->route.hitcode = 0; }
+long gethitcode(void) { return hit_bits; }
+void clearhitcode(void) { hit_bits = 0; }
 
 /* ---- the name stack ---------------------------------------------------- */
 
