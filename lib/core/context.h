@@ -165,7 +165,26 @@ struct igl_state {
         int defined, on;
         double plane[4];                /* eye space, as clipplane got it */
     } clipplanes[IGL_USER_CLIP_PLANES];
+
+    /* ---- the raster mode chosen once ---- */
+    /* The raster mode igl_fragment_mode (fragment.c) built from the
+     * fields it reads, kept until one of them changes: each of their
+     * setters calls igl_state_mode_changed, and the context-wide inputs
+     * (the line style and pattern tables, multimap) bump
+     * c->fragment.generation.  Zeroed (stale) by igl_state_init. */
+    struct igl_mode_cache {
+        int valid;
+        unsigned long tables;           /* c->fragment.generation then */
+        struct igl_raster_mode mode;    /* as for a polygon, exclusive */
+    } mode_cache;
+    /* ---- end of the raster mode chosen once ---- */
 };
+
+/* A field the raster mode is built from changed: build it anew. */
+static inline void igl_state_mode_changed(struct igl_state *st)
+{
+    st->mode_cache.valid = 0;
+}
 
 /* ---- windows and the framebuffer ----------------------------------- */
 

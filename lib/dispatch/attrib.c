@@ -42,6 +42,7 @@ static void restore(struct igl_state *st, const struct igl_attributes *a)
     st->linestyle = a->linestyle;
     st->lsrepeat = a->lsrepeat;
     st->pattern = a->pattern;
+    igl_state_mode_changed(st);
 }
 
 void igl_attrib_push(struct igl_context *c)

@@ -31,21 +31,21 @@ static const unsigned short *pattern_rows(const struct igl_context *c,
     return ft->patterns[n].rows;
 }
 
-void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
-                       struct igl_raster_mode *m, int polygon, int inclusive)
+/* The mode for a polygon (pattern included), exclusive coverage, flat
+ * colour left zero: igl_fragment_mode adds the three. */
+static void build_mode(const struct igl_context *c,
+                       const struct igl_window *w, struct igl_raster_mode *m)
 {
     const struct igl_state *st = &w->st;
     int plane = igl_planes_kind(st->drawmode) >= 0;   /* a system plane */
     memset(m, 0, sizeof *m);
     m->flat = st->shademodel == FLAT;
-    memcpy(m->flat_color, st->color, sizeof m->flat_color);
     /* The system planes have no z buffer and no blending of their own. */
     m->ztest = st->zbuffer && !plane;
     m->zfunc = st->zfunction;
     m->zwrite = st->zwrite;
     m->blend_src = plane || !w->config.rgb ? BF_ONE : st->blend_src;
     m->blend_dst = plane || !w->config.rgb ? BF_ZERO : st->blend_dst;
-    m->inclusive = inclusive;
     m->index = igl_planes_index(w);
     if (m->index) {
         m->planes = igl_planes_mask(igl_planes_count(c, w, st->drawmode));
@@ -59,13 +59,34 @@ void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
     m->atest = w->config.rgb && !plane && st->afunc != AF_ALWAYS;
     m->afunc = st->afunc;
     m->aref = st->aref;
-    if (polygon)
-        m->pattern = pattern_rows(c, st->pattern, &m->pattern_size);
+    m->pattern = pattern_rows(c, st->pattern, &m->pattern_size);
     if (st->linestyle != 0 &&
         (size_t)st->linestyle < c->fragment.linestyles_cap &&
         c->fragment.linestyles[st->linestyle].defined) {
         m->linestyle = c->fragment.linestyles[st->linestyle].bits;
         m->lsrepeat = st->lsrepeat;
+    }
+}
+
+/* Built once per change of its inputs, not per primitive: the window's
+ * setters mark its cache stale (igl_state_mode_changed), the tables and
+ * multimap bump c->fragment.generation.  The copy is the same bits a
+ * fresh build gives, so nothing drawn changes. */
+void igl_fragment_mode(const struct igl_context *c, struct igl_window *w,
+                       struct igl_raster_mode *m, int polygon, int inclusive)
+{
+    struct igl_mode_cache *mc = &w->st.mode_cache;
+    if (!mc->valid || mc->tables != c->fragment.generation) {
+        build_mode(c, w, &mc->mode);
+        mc->tables = c->fragment.generation;
+        mc->valid = 1;
+    }
+    *m = mc->mode;
+    memcpy(m->flat_color, w->st.color, sizeof m->flat_color);
+    m->inclusive = inclusive;
+    if (!polygon) {
+        m->pattern = NULL;
+        m->pattern_size = 0;
     }
 }
 
@@ -115,6 +136,7 @@ void igl_fragment_writemask(struct igl_context *c, long mask, long call)
         v &= planes;
     }
     w->st.writemask = (uint32_t)v;
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_rgbwritemask(struct igl_context *c, long r, long g, long b)
@@ -138,6 +160,7 @@ void igl_fragment_rgbwritemask(struct igl_context *c, long r, long g, long b)
         v |= (uint32_t)(in[k] & 0xff) << (8 * k);
     }
     w->st.writemask = v;
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_logicop(struct igl_context *c, long op)
@@ -155,6 +178,7 @@ void igl_fragment_logicop(struct igl_context *c, long op)
         w->st.blend_src = BF_ONE;
         w->st.blend_dst = BF_ZERO;
     }
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_linestyle(struct igl_context *c, long n)
@@ -169,6 +193,7 @@ void igl_fragment_linestyle(struct igl_context *c, long n)
         return;
     }
     w->st.linestyle = n;
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_lsrepeat(struct igl_context *c, long factor)
@@ -182,6 +207,7 @@ void igl_fragment_lsrepeat(struct igl_context *c, long factor)
         return;
     }
     w->st.lsrepeat = (int)factor;
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_resetls(struct igl_context *c, long on)
@@ -229,6 +255,7 @@ void igl_fragment_afunction(struct igl_context *c, long ref, long func)
                  ref);
     w->st.afunc = (int)func;
     w->st.aref = ref < 0 ? 0 : ref > 255 ? 255 : (int)ref;
+    igl_state_mode_changed(&w->st);
 }
 
 void igl_fragment_pattern(struct igl_context *c, long n)
@@ -246,6 +273,7 @@ void igl_fragment_pattern(struct igl_context *c, long n)
         n = 0;
     }
     w->st.pattern = n;
+    igl_state_mode_changed(&w->st);
 }
 
 /* ---- what the IRIS-4D/70G had ------------------------------------------ */

@@ -14,8 +14,10 @@
  * blending, colour index or RGB target, write mask, logic op, pattern
  * (polygons: pass polygon = 1), line style, and flat_color = the current
  * colour (an index in channel 0 when m->index).  Everything that draws
- * pixels builds its mode here. */
-void igl_fragment_mode(const struct igl_context *c, const struct igl_window *w,
+ * pixels builds its mode here.  The window keeps the mode between calls
+ * (struct igl_mode_cache): whoever changes a field it reads calls
+ * igl_state_mode_changed. */
+void igl_fragment_mode(const struct igl_context *c, struct igl_window *w,
                        struct igl_raster_mode *m, int polygon, int inclusive);
 
 /* ops (see ops.def) */

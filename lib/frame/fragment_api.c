@@ -61,6 +61,7 @@ void deflinestyle(short n, Linestyle ls)
     }
     ft->linestyles[n].bits = ls;
     ft->linestyles[n].defined = 1;
+    ft->generation++;
 }
 
 long getlstyle(void)
@@ -131,6 +132,7 @@ void defpattern(short n, short size, const unsigned short mask[])
     free(ft->patterns[n].rows);
     ft->patterns[n].rows = rows;
     ft->patterns[n].size = size;
+    ft->generation++;
 }
 
 long getpattern(void)

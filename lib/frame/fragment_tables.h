@@ -25,6 +25,10 @@ struct igl_fragment_tables {
     size_t linestyles_cap;
     struct igl_pattern_def *patterns;
     size_t patterns_cap;
+    /* Bumped by every change to the tables and to the colour map's
+     * multimap (a colour-map window's planes): the windows' cached raster
+     * modes (struct igl_mode_cache) built before it are stale. */
+    unsigned long generation;
 };
 
 #endif

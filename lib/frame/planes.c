@@ -173,8 +173,10 @@ void igl_planes_gconfig(struct igl_context *c, struct igl_window *w)
         free(w->fb.plane[IGL_PLANE_UNDER]);
         w->fb.plane[IGL_PLANE_UNDER] = NULL;
     }
-    if (c->cmap.multimap != w->config.multimap)
+    if (c->cmap.multimap != w->config.multimap) {
         c->cmap.current_map = 0;
+        c->fragment.generation++;       /* every window's planes changed */
+    }
     c->cmap.multimap = w->config.multimap;
     igl_planes_mode_reset(&w->st);
 }
@@ -189,4 +191,5 @@ void igl_planes_mode_reset(struct igl_state *st)
         st->mode_save[k].color[3] = 1.0f;
         st->mode_save[k].writemask = 0xffffffffu;
     }
+    igl_state_mode_changed(st);
 }

@@ -43,6 +43,7 @@ void drawmode(long mode)
     for (int k = 0; k < 4; k++)
         w->st.color[k] = to->color[k];
     w->st.writemask = to->writemask;
+    igl_state_mode_changed(&w->st);
 }
 
 /* pupmode(3G): "enables the two highest-order bitplanes", the pop-up

@@ -67,13 +67,16 @@ void igl_state_shademodel(struct igl_context *c, long model)
         return;
     }
     st->shademodel = (int)model;
+    igl_state_mode_changed(st);
 }
 
 void igl_state_zbuffer(struct igl_context *c, long on)
 {
     struct igl_state *st = state_for(c, "zbuffer");
-    if (st)
-        st->zbuffer = on != 0;
+    if (!st)
+        return;
+    st->zbuffer = on != 0;
+    igl_state_mode_changed(st);
 }
 
 void igl_state_zfunction(struct igl_context *c, long func)
@@ -86,14 +89,17 @@ void igl_state_zfunction(struct igl_context *c, long func)
         return;
     }
     st->zfunction = (int)func;
+    igl_state_mode_changed(st);
 }
 
 void igl_state_zwritemask(struct igl_context *c, long mask)
 {
     struct igl_state *st = state_for(c, "zwritemask");
     /* All z bitplanes or none: a partial mask is treated as all. */
-    if (st)
-        st->zwrite = (mask & 0xffffff) != 0;
+    if (!st)
+        return;
+    st->zwrite = (mask & 0xffffff) != 0;
+    igl_state_mode_changed(st);
 }
 
 static long clamp_depth(long z)
@@ -143,6 +149,7 @@ void igl_state_blendfunction(struct igl_context *c, long sfactor,
     /* logicop(3G): blending and logic operations exclude each other. */
     if (sfactor != BF_ONE || dfactor != BF_ZERO)
         st->logicop = LO_SRC;
+    igl_state_mode_changed(st);
 }
 
 void igl_state_frontbuffer(struct igl_context *c, long on)

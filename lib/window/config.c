@@ -69,6 +69,7 @@ void gconfig(void)
         return;
     }
     w->config = w->pending;
+    igl_state_mode_changed(&w->st);     /* RGB or colour map, planes */
     igl_state_default_buffers(&w->st, w->config.doublebuffer);
     /* cpack(3G): gconfig sets all RGB components to zero; the colour map
      * is not changed (gconfig(3G)). */
