@@ -89,6 +89,22 @@ static void vertex_in(struct igl_context *c, float x, float y, float z,
         submit_floats(c, IGL_OP_VERTEX, x, y, z, w, 4);
 }
 
+/* The float forms inside a bgnpolygon polygon with no object open go
+ * straight to the polygon: the handler's checks (a window, a primitive
+ * open, which kind) are the ones igl_prim_open_polygon just passed, so
+ * only their repetition is saved; everything else takes vertex_in. */
+static inline void vertex_fast(struct igl_context *c, const float *v,
+                               float z, float w)
+{
+    struct igl_state *st = igl_prim_open_polygon(c);
+    if (st && igl_immediate(c)) {
+        const float obj[4] = { v[0], v[1], z, w };
+        igl_prim_polygon_vertex(c, st, obj);
+    } else {
+        vertex_in(c, v[0], v[1], z, w);
+    }
+}
+
 /* The double, long and short forms go through double, as they always
  * have: a long beyond 2^24 rounds once, to the float nearest its double. */
 static void vertex(double x, double y, double z, double w)
@@ -100,7 +116,7 @@ void v2d(const double v[2]) { vertex(v[0], v[1], 0, 1); }
 void v2f(const float v[2])
 {
     struct igl_context *c = igl_context();
-    vertex_in(c, v[0], v[1], 0, 1);
+    vertex_fast(c, v, 0, 1);
 }
 void v2i(const long v[2]) { vertex((double)v[0], (double)v[1], 0, 1); }
 void v2s(const short v[2]) { vertex(v[0], v[1], 0, 1); }
@@ -108,7 +124,7 @@ void v3d(const double v[3]) { vertex(v[0], v[1], v[2], 1); }
 void v3f(const float v[3])
 {
     struct igl_context *c = igl_context();
-    vertex_in(c, v[0], v[1], v[2], 1);
+    vertex_fast(c, v, v[2], 1);
 }
 void v3i(const long v[3])
 {
@@ -119,7 +135,7 @@ void v4d(const double v[4]) { vertex(v[0], v[1], v[2], v[3]); }
 void v4f(const float v[4])
 {
     struct igl_context *c = igl_context();
-    vertex_in(c, v[0], v[1], v[2], v[3]);
+    vertex_fast(c, v, v[2], v[3]);
 }
 void v4i(const long v[4])
 {

@@ -33,6 +33,23 @@ static inline void igl_window_map_point(const struct igl_window_map *m,
 struct igl_window *igl_prim_idle_window(struct igl_context *c,
                                         const char *call);
 
+/* ---- the vertex calls' short way into an open polygon ---- */
+/* The current window's state when a bgnpolygon polygon is open on it,
+ * else NULL.  Then igl_prim_vertex would find the window and the polygon
+ * and append the vertex; igl_prim_polygon_vertex appends it with the
+ * same bits, without looking again (api_vertex.c's v2f, v3f, v4f). */
+static inline struct igl_state *igl_prim_open_polygon(
+    const struct igl_context *c)
+{
+    struct igl_window *w = c->cur;
+    return w && w->st.as.prim == IGL_PRIM_POLYGON ? &w->st : NULL;
+}
+
+/* Appends the open polygon's next vertex. */
+void igl_prim_polygon_vertex(struct igl_context *c, struct igl_state *st,
+                             const float obj[4]);
+/* ---- end of the short way ---- */
+
 /* ops (see ops.def) */
 void igl_prim_begin(struct igl_context *c, long prim);
 void igl_prim_polymode(struct igl_context *c, long mode);

@@ -20,10 +20,6 @@ void igl_prim_finish(struct igl_context *c, struct igl_window *w);
 void igl_prim_make_vertex(struct igl_context *c, struct igl_state *st,
                           const float obj[4], struct igl_vertex *v);
 
-/* Appends the open polygon's next vertex. */
-void igl_prim_polygon_vertex(struct igl_context *c, struct igl_state *st,
-                             const float obj[4]);
-
 /* primitive_emit.c: clips one polygon, line segment or point, maps it
  * to the window and hands it to the current sink (route.h).  flat is the
  * polygon's vertex whose colour flat shading takes. */
