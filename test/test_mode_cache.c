@@ -6,10 +6,11 @@
  * zwritemask, blendfunction, the write masks, logicop, afunction,
  * setpattern, defpattern, setlinestyle, lsrepeat, deflinestyle,
  * drawmode, gconfig's RGB or colour-map mode, multimap in another
- * window, popattributes, greset) and checks the second primitive's
- * pixels against what the input's man page says they must be.  A setter
- * that forgot to mark the mode stale makes its case fail: the second
- * primitive would be drawn with the first one's mode.
+ * window, popattributes, greset; a clear after a mask or pattern
+ * change) and checks the second primitive's pixels against what the
+ * input's man page says they must be.  A setter that forgot to mark the
+ * mode stale makes its case fail: the second primitive would be drawn
+ * with the first one's mode.
  */
 #include "harness.h"
 #include "irisgl.h"
@@ -404,6 +405,31 @@ static void multimap_in_another_window(void)
     winclose(a);
 }
 
+/* clear(3G) uses "the current writemask and pattern" through the same
+ * mode: a clear after each change takes the new one. */
+static void clears_take_the_changes(void)
+{
+    long gid = rgb_window();
+    cpack(0xffffffffu);
+    clear();
+    CHECK(stored(4, 4) == 0xffffffffu, "white: %08x", stored(4, 4));
+    wmpack(0x0000ff00u);                /* green planes only */
+    cpack(0);
+    clear();
+    CHECK(stored(4, 4) == 0xffff00ffu, "green cleared alone: %08x",
+          stored(4, 4));
+    wmpack(0xffffffffu);
+    define_rows(2, 0);
+    setpattern(2);
+    clear();
+    CHECK(stored(4, 4) == 0 && stored(4, 5) == 0xffff00ffu, "even rows "
+          "cleared: %08x %08x", stored(4, 4), stored(4, 5));
+    setpattern(0);
+    clear();
+    CHECK(stored(4, 5) == 0, "all rows: %08x", stored(4, 5));
+    winclose(gid);
+}
+
 int main(void)
 {
     TEST_RUN(shademodel_both_ways);
@@ -420,5 +446,6 @@ int main(void)
     TEST_RUN(drawmode_changes);
     TEST_RUN(gconfig_rgb_to_colour_map);
     TEST_RUN(multimap_in_another_window);
+    TEST_RUN(clears_take_the_changes);
     return test_finish();
 }
