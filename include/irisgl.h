@@ -2115,7 +2115,7 @@ IRISGL_API int irisgl_objmaker_write(FILE *fp, const irisgl_model *m,
 IRISGL_API const char *irisgl_version(void);
 
 /* ------------------------------------------------------------------ */
-/* Extensions: temporary files (lib/output/tempfile.c)                       */
+/* Extensions: temporary files (lib/output/tempfile.c)                */
 /* ------------------------------------------------------------------ */
 
 /*
@@ -2174,7 +2174,7 @@ IRISGL_API void irisgl_tempfile_on_signal(irisgl_signal_fn fn);
 IRISGL_API void irisgl_tempfile_watch_signals(void);
 
 /* ------------------------------------------------------------------ */
-/* Extensions: drawing threads (lib/bands/tiles_pool.c)                     */
+/* Extensions: drawing threads (lib/bands/threads.c)                  */
 /* ------------------------------------------------------------------ */
 
 /*

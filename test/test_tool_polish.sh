@@ -63,9 +63,8 @@ done
 # irisgl_set_threads is linked into them although they refer to it only
 # weakly (mk/bench.mk), so a thread count is a real one
 for p in sidebyside sweep; do
-    if nm "$BUILD/bench/$p" 2>/dev/null |
-       grep -qE ' T irisgl_(set|get)_threads$' &&
-       [ "$(nm "$BUILD/bench/$p" | grep -cE ' T irisgl_(set|get)_threads$')" -eq 2 ]; then
+    if [ "$(nm "$BUILD/bench/$p" 2>/dev/null |
+            grep -cE ' T irisgl_(set|get)_threads$')" -eq 2 ]; then
         ok "$p has the library's thread calls linked in"
     else
         notok "$p has the library's thread calls linked in" \

@@ -24,15 +24,6 @@ void igl_submit(struct igl_context *c, const struct igl_op *op);
 /* Executes op now (used by igl_submit and by callobj's replay). */
 void igl_execute(struct igl_context *c, const struct igl_op *op);
 
-/* Packs and submits an op from the current context: nargs integer
- * arguments (or floats) and an optional payload.  Packing is api.c's
- * (docs/design.md, "Where does my call go"): these are defined beside it
- * (api_submit.c), for the stage files that still pack calls of their
- * own. */
-void igl_submit_ints(enum igl_opcode code, int nargs, const long *args,
-                     const float *data, long ndata);
-void igl_submit_floats(enum igl_opcode code, int nargs, const float *args);
-
 /* op CALLOBJ: replays object id's calls (its compiled form when it has
  * one, object.h). */
 void igl_object_call(struct igl_context *c, long id);
