@@ -126,16 +126,21 @@ static void take_state(const struct igl_batch *b, size_t state, size_t band,
     bs->drawable = band_target(&bs->t, band);
 }
 
+/* Draws one command, its own fields (struct prim_fields) put into the
+ * band's copy of its state's mode first. */
 static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
-                     const struct band_state *bs)
+                     struct band_state *bs)
 {
     const char *d = b->arena + cm->data;
     const struct igl_raster_target *t = &bs->t;
-    const struct igl_raster_mode *m = &bs->m;
+    struct igl_raster_mode *m = &bs->m;
     switch (cm->kind) {
     case CMD_POLYGON: {
+        const struct polygon_data *pd = (const struct polygon_data *)d;
         struct igl_raster_polygon p;
-        size_t n = (size_t)((const struct polygon_data *)d)->n;
+        size_t n = (size_t)pd->n;
+        if (m->flat)
+            memcpy(m->flat_color, pd->flat_color, sizeof m->flat_color);
         d += POLYGON_HEADER;
         p.n = (int)n;
         p.z = (const double *)d;
@@ -150,12 +155,18 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
     }
     case CMD_LINE: {
         const struct line_data *l = (const struct line_data *)d;
+        memcpy(m->flat_color, l->own.flat_color, sizeof m->flat_color);
+        m->ls_origin_set = l->own.ls_origin_set;
+        m->ls_origin[0] = l->own.ls_origin[0];
+        m->ls_origin[1] = l->own.ls_origin[1];
+        m->ls_phase = l->own.ls_phase;
         igl_raster_line(t, m, l->p0, l->z0, l->c0, l->p1, l->z1, l->c1,
                         l->width);
         break;
     }
     case CMD_POINT: {
         const struct point_data *pt = (const struct point_data *)d;
+        memcpy(m->flat_color, pt->flat_color, sizeof m->flat_color);
         igl_raster_point(t, m, pt->p, pt->z, pt->c);
         break;
     }
@@ -168,6 +179,10 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
     }
 }
 
+/* How far ahead a band's commands, and their data, are fetched. */
+#define PREFETCH_CMDS 16
+#define PREFETCH_DATA 8
+
 void igl_batch_draw_band(const struct igl_batch *b, size_t band,
                          struct igl_raster_work *work)
 {
@@ -177,6 +192,19 @@ void igl_batch_draw_band(const struct igl_batch *b, size_t band,
     bs.state = 0;
     for (size_t i = 0; i < bd->n; i++) {
         const struct igl_cmd *cm = &cmds[bd->cmd[i]];
+        /* The batch was written on the program's thread, so its lines
+         * sit in another core's cache, and the list is read through two
+         * indirections no hardware prefetcher follows: the commands a
+         * few ahead are fetched now (the band's wait was most of its
+         * time without). */
+        if (i + PREFETCH_CMDS < bd->n)
+            __builtin_prefetch(&cmds[bd->cmd[i + PREFETCH_CMDS]]);
+        if (i + PREFETCH_DATA < bd->n) {
+            const char *ahead = b->arena + cmds[bd->cmd[i + PREFETCH_DATA]].data;
+            __builtin_prefetch(ahead);
+            __builtin_prefetch(ahead + 64);
+            __builtin_prefetch(ahead + 128);
+        }
         if (cm->state != bs.state)
             take_state(b, cm->state, band, work, &bs);
         if (bs.drawable)

@@ -7,8 +7,14 @@
  * order they were recorded; its bands go to whichever thread asks next.
  * A thread that waits for the pool (a submit while a batch runs, a sync)
  * draws bands too instead of sleeping.  IRISGL_THREADS sets how many
- * threads draw (default: the cores the process may use); 1 draws on the
- * calling thread with no pool at all.
+ * threads draw (default: the cores the process may use), the program's
+ * own thread counted: n threads are n - 1 workers and the program's
+ * thread, which transforms and records and draws bands whenever it
+ * waits.  (n workers beside it made n + 1 threads on n cores: the
+ * program's thread was put off its core in the middle of a batch and
+ * found its caches cold, and a 2-core machine drew small triangles no
+ * faster with two threads than with one.)  1 draws on the calling
+ * thread with no pool at all.
  */
 #define _GNU_SOURCE             /* sched_getaffinity, CPU_COUNT */
 #include "bands_int.h"
@@ -159,14 +165,14 @@ static void *worker(void *arg)
     return NULL;
 }
 
-/* With the lock held: starts the workers still missing.  A thread that
- * cannot be started leaves its bands to the others, and to the thread
- * that waits. */
+/* With the lock held: starts the workers still missing (threads - 1 of
+ * them).  A thread that cannot be started leaves its bands to the
+ * others, and to the thread that waits. */
 static void start_workers(struct igl_bands *tl)
 {
     sigset_t all, old;
     pthread_t *p;
-    if (tl->nworkers >= tl->threads)
+    if (tl->nworkers >= tl->threads - 1)
         return;
     if (!(p = realloc(tl->workers, (size_t)tl->threads * sizeof *p)))
         return;
@@ -175,11 +181,11 @@ static void start_workers(struct igl_bands *tl)
      * of the program's, which then draws no further. */
     sigfillset(&all);
     pthread_sigmask(SIG_SETMASK, &all, &old);
-    while (tl->nworkers < tl->threads) {
+    while (tl->nworkers < tl->threads - 1) {
         if (pthread_create(&tl->workers[tl->nworkers], NULL, worker, tl)) {
             igl_warn(tl->c, "IRISGL_THREADS", "cannot start a drawing "
                      "thread; drawing with %d", tl->nworkers + 1);
-            tl->threads = tl->nworkers > 0 ? tl->nworkers : 1;
+            tl->threads = tl->nworkers + 1;
             break;
         }
         tl->nworkers++;
@@ -263,7 +269,7 @@ void igl_bands_set_threads(struct igl_context *c, int n)
         return;
     }
     igl_bands_sync(c);
-    if (n < tl->nworkers)
+    if (n - 1 < tl->nworkers)
         stop_workers(tl);
     tl->threads = n;
 }

@@ -56,7 +56,21 @@ static size_t arena_take(struct igl_batch *b, size_t size)
     return at;
 }
 
-/* The batch's state for t and m: the last one when they are the same. */
+/* m less its primitive's own fields (struct prim_fields) and pattern
+ * pointer: what a state keeps. */
+static void state_mode(const struct igl_raster_mode *m,
+                       struct igl_raster_mode *out)
+{
+    *out = *m;
+    out->pattern = NULL;
+    memset(out->flat_color, 0, sizeof out->flat_color);
+    out->ls_origin_set = 0;
+    out->ls_origin[0] = out->ls_origin[1] = 0.0;
+    out->ls_phase = 0;
+}
+
+/* The batch's state for t and m: the last one when they are the same
+ * but for the primitive's own fields. */
 static size_t state_for(struct igl_batch *b, const struct igl_raster_target *t,
                         const struct igl_raster_mode *m)
 {
@@ -65,16 +79,15 @@ static size_t state_for(struct igl_batch *b, const struct igl_raster_target *t,
           sizeof *m->pattern : 0;
     size_t at, pat = 0;
     struct cmd_state *s;
+    struct igl_raster_mode key;
+    state_mode(m, &key);
     if (b->last_state) {
         s = (struct cmd_state *)(b->arena + b->last_state);
-        if (memcmp(&s->t, t, sizeof *t) == 0 &&
+        if (memcmp(&s->m, &key, sizeof key) == 0 &&
+            memcmp(&s->t, t, sizeof *t) == 0 &&
             s->pattern_bytes == bytes &&
-            (!bytes || memcmp(b->arena + s->pattern, m->pattern, bytes) == 0)) {
-            struct igl_raster_mode a = s->m, z = *m;
-            a.pattern = z.pattern = NULL;
-            if (memcmp(&a, &z, sizeof a) == 0)
-                return b->last_state;
-        }
+            (!bytes || memcmp(b->arena + s->pattern, m->pattern, bytes) == 0))
+            return b->last_state;
     }
     if (!(at = arena_take(b, sizeof *s)))
         return 0;
@@ -83,8 +96,7 @@ static size_t state_for(struct igl_batch *b, const struct igl_raster_target *t,
     s = (struct cmd_state *)(b->arena + at);
     memset(s, 0, sizeof *s);
     s->t = *t;
-    s->m = *m;
-    s->m.pattern = NULL;
+    s->m = key;
     s->pattern = pat;
     s->pattern_bytes = bytes;
     if (bytes)
@@ -252,6 +264,8 @@ void igl_bands_polygon(struct igl_context *c,
         goto failed;
     d = b->arena + data;
     ((struct polygon_data *)d)->n = p->n;
+    memcpy(((struct polygon_data *)d)->flat_color, m->flat_color,
+           sizeof m->flat_color);
     d += POLYGON_HEADER;
     memcpy(d, p->z, n * sizeof *p->z);
     d += n * sizeof *p->z;
@@ -308,6 +322,11 @@ void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
     l->z0 = z0;
     l->z1 = z1;
     l->width = width;
+    memcpy(l->own.flat_color, m->flat_color, sizeof m->flat_color);
+    l->own.ls_origin_set = m->ls_origin_set;
+    l->own.ls_origin[0] = m->ls_origin[0];
+    l->own.ls_origin[1] = m->ls_origin[1];
+    l->own.ls_phase = m->ls_phase;
     if (add_cmd(b, CMD_LINE, state, data, b0, b1,
                 PRIMITIVE_WORK + (hi - lo) * margin) < 0)
         goto failed;
@@ -341,6 +360,7 @@ void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
     memcpy(pt->p, p, sizeof pt->p);
     memcpy(pt->c, col, sizeof pt->c);
     pt->z = z;
+    memcpy(pt->flat_color, m->flat_color, sizeof m->flat_color);
     if (add_cmd(b, CMD_POINT, state, data, b0, b1, PRIMITIVE_WORK) < 0)
         goto failed;
     after_record(c, c->work.bands);

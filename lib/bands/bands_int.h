@@ -27,7 +27,10 @@
 enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL };
 
 /* Where and how a run of primitives draws: the target and mode as given,
- * the pattern copied into the arena (its offset; 0 for none). */
+ * less what belongs to one primitive (struct prim_fields), the pattern
+ * copied into the arena (its offset; 0 for none).  So a run of Gouraud
+ * or flat polygons shares one state, and a band's thread takes it once
+ * rather than once a polygon. */
 struct cmd_state {
     struct igl_raster_target t;
     struct igl_raster_mode m;
@@ -35,24 +38,40 @@ struct cmd_state {
     size_t pattern_bytes;
 };
 
-/* n, then (at POLYGON_HEADER, aligned for them) z[n], color[n][4],
- * X[n], Y[n] */
+/* The mode's fields that differ from one primitive to the next: a flat
+ * primitive's colour and a styled segment's phase (raster.h).  Each
+ * command records those it uses (a line all of them, polygons and points
+ * the colour); its state keeps them zero. */
+struct prim_fields {
+    float flat_color[4];
+    int ls_origin_set;
+    double ls_origin[2];
+    int64_t ls_phase;
+};
+
+/* n and its own fields, then (at POLYGON_HEADER, aligned for them) z[n],
+ * color[n][4], X[n], Y[n] */
 struct polygon_data {
     int n;
+    float flat_color[4];
 };
-#define POLYGON_HEADER 16
+#define POLYGON_HEADER 32
+_Static_assert(sizeof(struct polygon_data) <= POLYGON_HEADER,
+               "a polygon's header fits before its arrays");
 
 struct line_data {
     float p0[2], p1[2];
     double z0, z1;
     float c0[4], c1[4];
     int width;
+    struct prim_fields own;
 };
 
 struct point_data {
     float p[2];
     double z;
     float c[4];
+    float flat_color[4];
 };
 
 struct fill_data {
