@@ -154,6 +154,17 @@ void fx_vtx4(double x, double y, double z, double w)
     v4f(v);
 }
 
+void fx_box(int x0, int y0, int x1, int y1, unsigned long rgba)
+{
+    float v[4][2] = { { x0 - 0.5f, y0 - 0.5f }, { x1 + 0.5f, y0 - 0.5f },
+                      { x1 + 0.5f, y1 + 0.5f }, { x0 - 0.5f, y1 + 0.5f } };
+    cpack(rgba);
+    bgnpolygon();
+    for (int i = 0; i < 4; i++)
+        v2f(v[i]);
+    endpolygon();
+}
+
 /* ---- the draw buffer ---------------------------------------------------- */
 
 static irisgl_framebuffer current_fb(void)

@@ -74,6 +74,11 @@ void fx_vtx2(double x, double y);
 void fx_vtx3(double x, double y, double z);
 void fx_vtx4(double x, double y, double z, double w);
 
+/* A polygon in colour rgba (cpack) covering the pixels x0..x1, y0..y1:
+ * its edges on pixel boundaries under the default ortho2, which puts
+ * user x on pixel centre x. */
+void fx_box(int x0, int y0, int x1, int y1, unsigned long rgba);
+
 /* ---- the draw buffer ---------------------------------------------------- */
 
 /* The current window's pixels: the buffer being drawn (the back buffer

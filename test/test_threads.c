@@ -6,12 +6,15 @@
  * across polygons, pixel writes and clears, a long run of primitives
  * (the queue is bounded, nothing is lost), fork, and random scenes of
  * every primitive kind and mode drawn bit-identically at 1, 2 and 3
- * threads.
+ * threads, the set-up left to the threads included (lighting two-sided,
+ * culling, viewports, depth ranges and patterns changing between
+ * polygons).
  */
 #include "harness.h"
 #include "irisgl.h"
 #include "glfix.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,19 +35,6 @@ static void threads_setting(void)
     irisgl_set_threads(2);
     CHECK(irisgl_get_threads() == 2, "set 2, got %d", irisgl_get_threads());
     irisgl_set_threads(3);
-}
-
-/* A flat rectangle covering the pixels x0..x1, y0..y1: its edges lie on
- * pixel boundaries (the default ortho2 puts user x on pixel centre x). */
-static void box(int x0, int y0, int x1, int y1, unsigned long rgba)
-{
-    float v[4][2] = { { x0 - 0.5f, y0 - 0.5f }, { x1 + 0.5f, y0 - 0.5f },
-                      { x1 + 0.5f, y1 + 0.5f }, { x0 - 0.5f, y1 + 0.5f } };
-    cpack(rgba);
-    bgnpolygon();
-    for (int i = 0; i < 4; i++)
-        v2f(v[i]);
-    endpolygon();
 }
 
 static unsigned long read_one(int x, int y)
@@ -80,14 +70,14 @@ static void readback_sees_drawing(void)
     long gid = fx_window(300, 200, 0);
     cpack(0xff102030);
     clear();
-    box(10, 20, 109, 179, 0xff00ff00);
+    fx_box(10, 20, 109, 179, 0xff00ff00);
     /* lrectread right after drawing, with no flush between */
     CHECK(box_errors(300, 200, 10, 20, 109, 179, 0xff00ff00, 0xff102030) == 0,
           "lrectread missed drawing");
     cpack(0xff000080);
     clear();
     CHECK(read_one(50, 50) == 0xff000080, "lrectread missed a clear");
-    box(0, 0, 299, 199, 0xffffffff);
+    fx_box(0, 0, 299, 199, 0xffffffff);
     CHECK(fx_draw_pixels()[199 * 300 + 299] == 0xffffffff,
           "irisgl_get_framebuffer missed drawing");
     winclose(gid);
@@ -102,9 +92,9 @@ static void order_across_kinds(void)
         patch[i] = 0xff0000ff;
     cpack(0xff000000);
     clear();
-    box(0, 0, 199, 149, 0xff00ff00);        /* everything green */
+    fx_box(0, 0, 199, 149, 0xff00ff00);        /* everything green */
     lrectwrite(30, 40, 49, 49, patch);      /* a red patch on it */
-    box(40, 0, 59, 149, 0xffff0000);        /* a blue band over both */
+    fx_box(40, 0, 59, 149, 0xffff0000);        /* a blue band over both */
     CHECK(read_one(35, 45) == 0xff0000ff, "patch lost: %#lx",
           read_one(35, 45));
     CHECK(read_one(45, 45) == 0xffff0000, "band under the patch");
@@ -178,11 +168,11 @@ static void fork_child_draws(void)
     int status = 0;
     cpack(0xff000000);
     clear();
-    box(0, 0, 59, 89, 0xff00ffff);
+    fx_box(0, 0, 59, 89, 0xff00ffff);
     fflush(NULL);
     pid = fork();
     if (pid == 0) {
-        box(60, 0, 119, 89, 0xffff00ff);
+        fx_box(60, 0, 119, 89, 0xffff00ff);
         _exit(read_one(10, 10) == 0xff00ffff && read_one(100, 10) ==
               0xffff00ff ? 0 : 1);
     }
@@ -193,7 +183,7 @@ static void fork_child_draws(void)
               "the child did not see its drawing (status %d)", status);
     }
     CHECK(read_one(100, 10) == 0xff000000, "the child's drawing reached us");
-    box(60, 0, 119, 89, 0xffffff00);
+    fx_box(60, 0, 119, 89, 0xffffff00);
     CHECK(read_one(100, 10) == 0xffffff00, "drawing after fork lost");
     winclose(gid);
 }
@@ -213,6 +203,97 @@ static void random_colour(fx_rng *r)
 
 /* Every primitive kind and many modes, positions reaching past the
  * window; the same sequence for a seed. */
+/* Two-sided lighting: back faces take BACKMATERIAL's colours. */
+static void define_lighting(void)
+{
+    float front[] = { DIFFUSE, 0.8f, 0.5f, 0.2f, SPECULAR, 0.6f, 0.6f, 0.6f,
+                      SHININESS, 30, LMNULL };
+    float back[] = { DIFFUSE, 0.1f, 0.4f, 0.9f, LMNULL };
+    float light[] = { LCOLOR, 1, 1, 1, POSITION, 0.3f, 0.4f, 1, 0, LMNULL };
+    float model[] = { AMBIENT, 0.2f, 0.2f, 0.2f, TWOSIDE, 1, LMNULL };
+    lmdef(DEFMATERIAL, 1, 0, front);
+    lmdef(DEFMATERIAL, 2, 0, back);
+    lmdef(DEFLIGHT, 1, 0, light);
+    lmdef(DEFLMODEL, 1, 0, model);
+}
+
+/* A polygon lit two-sided, of either winding, with a normal a vertex. */
+static void lit_polygon(fx_rng *r, double cx, double cy, double s)
+{
+    int n = 3 + (int)fx_below(r, 3);
+    lmbind(MATERIAL, 1);
+    lmbind(BACKMATERIAL, 2);
+    lmbind(LIGHT0, 1);
+    lmbind(LMODEL, 1);
+    bgnpolygon();
+    for (int i = 0; i < n; i++) {
+        float nv[3] = { rnd(r, -1, 1), rnd(r, -1, 1), rnd(r, 0.2, 1) };
+        float v[3] = { rnd(r, cx - s, cx + s), rnd(r, cy - s, cy + s),
+                       rnd(r, -1, 1) };
+        n3f(nv);
+        v3f(v);
+    }
+    endpolygon();
+    lmbind(LMODEL, 0);
+    lmbind(MATERIAL, 0);
+}
+
+/* An old-style polygon (pmv, pdr, pclos), drawn inclusive or not. */
+static void old_polygon(fx_rng *r, double cx, double cy, double s)
+{
+    glcompat(GLC_OLDPOLYGON, (long)fx_below(r, 2));
+    random_colour(r);
+    pmv(rnd(r, cx - s, cx + s), rnd(r, cy - s, cy + s), 0);
+    pdr(rnd(r, cx - s, cx + s), rnd(r, cy - s, cy + s), 0);
+    pdr(rnd(r, cx - s, cx + s), rnd(r, cy - s, cy + s), 0);
+    pclos();
+    glcompat(GLC_OLDPOLYGON, 0);
+}
+
+/* What a polygon left to the threads is set up with changes between
+ * polygons: the culling, the viewport, the depth range, the pattern's
+ * rows, the outline mode and the screen box. */
+static void change_setup_state(fx_rng *r, int w, int h, unsigned short *pat)
+{
+    switch (fx_below(r, 6)) {
+    case 0:
+        backface((Boolean)fx_below(r, 2));
+        frontface(fx_below(r, 4) == 0);
+        break;
+    case 1:
+        if (fx_below(r, 2))
+            viewport((Screencoord)fx_below(r, (uint64_t)w / 4),
+                     (Screencoord)(w - 1 - (int)fx_below(r, (uint64_t)w / 4)),
+                     (Screencoord)fx_below(r, (uint64_t)h / 4),
+                     (Screencoord)(h - 1 - (int)fx_below(r, (uint64_t)h / 4)));
+        else
+            viewport(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
+        break;
+    case 2:
+        lsetdepth(getgdesc(GD_ZMIN) + (long)fx_below(r, 0x100000),
+                  getgdesc(GD_ZMAX) - (long)fx_below(r, 0x100000));
+        break;
+    case 3:
+        /* redefined while polygons drawn with it may wait for a thread */
+        for (int i = 0; i < 16; i++)
+            pat[i] = (unsigned short)fx_next(r);
+        defpattern(1, 16, pat);
+        break;
+    case 4:
+        /* outlined or tracked: the set-up stays on the program's thread
+         * for the polygon drawn meanwhile */
+        polymode(PYM_LINE);
+        lit_polygon(r, w / 2.0, h / 2.0, 20);
+        polymode(PYM_FILL);
+        break;
+    default:
+        scrbox(SB_TRACK);
+        lit_polygon(r, w / 2.0, h / 2.0, 20);
+        scrbox(SB_RESET);
+        break;
+    }
+}
+
 static void random_scene(uint64_t seed, int w, int h)
 {
     fx_rng r;
@@ -221,14 +302,17 @@ static void random_scene(uint64_t seed, int w, int h)
     for (int i = 0; i < 16; i++)
         pat[i] = (unsigned short)fx_next(&r);
     defpattern(1, 16, pat);
+    define_lighting();
     deflinestyle(1, 0xf0f3);
     cpack(0xff203040);
     clear();
     zbuffer(TRUE);
     zclear();
+    /* lighting lights only in MVIEWING (lmbind(3G)) */
+    mmode(MVIEWING);
     ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
-    for (int k = 0; k < 400; k++) {
-        long what = fx_below(&r, 16);
+    for (int k = 0; k < 500; k++) {
+        long what = fx_below(&r, 22);
         double s = fx_below(&r, 4) == 0 ? w * 1.5 : 30;
         double cx = fx_uniform(&r, -20, w + 20), cy = fx_uniform(&r, -20, h + 20);
         shademodel(fx_below(&r, 2) ? GOURAUD : FLAT);
@@ -275,14 +359,25 @@ static void random_scene(uint64_t seed, int w, int h)
             clear();
             setpattern(0);
             wmpack(0xffffffff);
-        } else {
+        } else if (what == 15) {
             zfunction(fx_below(&r, 2) ? ZF_LEQUAL : ZF_GREATER);
             if (fx_below(&r, 4) == 0)
                 zclear();
+        } else if (what < 18) {
+            lit_polygon(&r, cx, cy, s);
+        } else if (what == 18) {
+            old_polygon(&r, cx, cy, s);
+        } else {
+            change_setup_state(&r, w, h, pat);
         }
     }
     zfunction(ZF_LEQUAL);
     zbuffer(FALSE);
+    backface(FALSE);
+    frontface(FALSE);
+    viewport(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
+    lsetdepth(getgdesc(GD_ZMIN), getgdesc(GD_ZMAX));
+    mmode(MSINGLE);
 }
 
 static void random_scenes_same_at_1_2_3_threads(void)
@@ -320,6 +415,107 @@ static void random_scenes_same_at_1_2_3_threads(void)
     irisgl_set_threads(3);
 }
 
+/* ---- the set-up left to the threads, polygon by polygon -------------- */
+
+/* One polygon in each cell of a grid, none overlapping another, each
+ * after a change of what its set-up reads: the pattern's rows, the
+ * culling, the viewport (moved by a pixel at most), the depth range,
+ * shading, two-sided lighting of either face, old-style coverage.
+ * Every polygon shows, so one set up wrongly on a thread shows too. */
+static void setup_grid(uint64_t seed, int w, int h)
+{
+    enum { CELL = 20 };
+    fx_rng r;
+    unsigned short pat[16];
+    fx_seed(&r, seed);
+    define_lighting();
+    cpack(0xff102030);
+    clear();
+    zbuffer(TRUE);
+    zclear();
+    mmode(MVIEWING);
+    ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
+    for (int cy = 0; cy + CELL <= h; cy += CELL)
+        for (int cx = 0; cx + CELL <= w; cx += CELL) {
+            double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
+            long what = fx_below(&r, 8);
+            for (int i = 0; i < 16; i++)
+                pat[i] = (unsigned short)fx_next(&r);
+            defpattern(1, 16, pat);
+            setpattern(fx_below(&r, 3) == 0 ? 1 : 0);
+            shademodel(fx_below(&r, 2) ? GOURAUD : FLAT);
+            backface(fx_below(&r, 5) == 0);
+            frontface(fx_below(&r, 5) == 0);
+            {
+                Screencoord dx = (Screencoord)fx_below(&r, 2);
+                Screencoord dy = (Screencoord)fx_below(&r, 2);
+                viewport(dx, (Screencoord)(w - 1 + dx), dy,
+                         (Screencoord)(h - 1 + dy));
+            }
+            lsetdepth(getgdesc(GD_ZMIN) + (long)fx_below(&r, 0x1000),
+                      getgdesc(GD_ZMAX) - (long)fx_below(&r, 0x1000));
+            if (what < 3) {
+                lit_polygon(&r, mx, my, CELL / 2.0 - 2);
+            } else if (what == 3) {
+                old_polygon(&r, mx, my, CELL / 2.0 - 2);
+            } else {
+                /* convex, counter-clockwise or not */
+                int n = 3 + (int)fx_below(&r, 4);
+                double turn = fx_below(&r, 2) ? 1 : -1;
+                bgnpolygon();
+                for (int i = 0; i < n; i++) {
+                    double a = turn * 6.283185307179586 * (i + rnd(&r, 0, 0.5)) / n;
+                    double rad = rnd(&r, 5, 8);
+                    float v[3] = { (float)(mx + rad * cos(a)),
+                                   (float)(my + rad * sin(a)), rnd(&r, -1, 1) };
+                    random_colour(&r);
+                    v3f(v);
+                }
+                endpolygon();
+            }
+        }
+    setpattern(0);
+    backface(FALSE);
+    frontface(FALSE);
+    viewport(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
+    lsetdepth(getgdesc(GD_ZMIN), getgdesc(GD_ZMAX));
+    zbuffer(FALSE);
+    mmode(MSINGLE);
+}
+
+static void setup_on_threads_same_as_one(void)
+{
+    const int w = 320, h = 240;
+    size_t np = (size_t)w * (size_t)h;
+    unsigned *px1 = NULL;
+    int *z1 = NULL;
+    for (int n = 1; n <= 2; n++) {
+        long gid;
+        irisgl_set_threads(n);
+        gid = fx_window(w, h, 0);
+        setup_grid(0xce11, w, h);
+        if (n == 1) {
+            long drawn = 0;
+            px1 = fx_copy_pixels();
+            z1 = fx_copy_z();
+            for (size_t i = 0; px1 && i < np; i++)
+                drawn += px1[i] != 0xff102030u;
+            /* 192 cells, most holding a polygon of 50 to 150 pixels
+             * (some culled, some stippled) */
+            CHECK(drawn > 192 * 25, "only %ld pixels drawn", drawn);
+        } else if (px1 && z1) {
+            long diff = 0;
+            for (size_t i = 0; i < np; i++)
+                diff += px1[i] != fx_draw_pixels()[i] || z1[i] != fx_zbuf()[i];
+            CHECK(diff == 0, "%ld pixels differ at 2 threads from 1", diff);
+        }
+        winclose(gid);
+    }
+    free(px1);
+    free(z1);
+    irisgl_set_threads(3);
+}
+
 int main(void)
 {
     setenv("IRISGL_THREADS", "3", 1);
@@ -330,5 +526,6 @@ int main(void)
     TEST_RUN(long_run_loses_nothing);
     TEST_RUN(fork_child_draws);
     TEST_RUN(random_scenes_same_at_1_2_3_threads);
+    TEST_RUN(setup_on_threads_same_as_one);
     return test_finish();
 }

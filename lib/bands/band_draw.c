@@ -20,6 +20,7 @@ void igl_batch_clear(struct igl_batch *b)
     b->used = ALIGN;            /* offset 0 means "none" */
     b->ncmds = 0;
     b->last_state = 0;
+    b->last_job_state = 0;
     b->work = 0.0;
     for (size_t i = 0; i < b->nbands; i++)
         b->bands[i].n = 0;
@@ -90,6 +91,12 @@ void igl_band_fill_rect(const struct igl_raster_target *t,
 }
 
 /* ---- drawing one band ------------------------------------------------- */
+
+/* Where a set-up job's polygon goes (bands.h): the band's target, its
+ * tile window set to the band. */
+struct igl_band_out {
+    const struct igl_raster_target *t;
+};
 
 /* Limits t to band's rows: the tile window (raster.h); 0 when the band
  * misses t's clip rectangle. */
@@ -170,6 +177,13 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
         igl_raster_point(t, m, pt->p, pt->z, pt->c);
         break;
     }
+    case CMD_JOB: {
+        const struct job_state *js = (const struct job_state *)
+            (b->arena + ((const struct job_data *)d)->state);
+        struct igl_band_out out = { t };
+        js->fn((const char *)js + JOB_STATE_HEADER, d + JOB_HEADER, &out);
+        break;
+    }
     default: {
         struct igl_band_fill f = ((const struct fill_data *)d)->f;
         f.m = *m;
@@ -177,6 +191,13 @@ static void draw_cmd(const struct igl_batch *b, const struct igl_cmd *cm,
         break;
     }
     }
+}
+
+void igl_band_out_polygon(struct igl_band_out *out,
+                          const struct igl_raster_mode *m,
+                          const struct igl_raster_polygon *p)
+{
+    igl_raster_fill_polygon(out->t, m, p);
 }
 
 /* How far ahead a band's commands, and their data, are fetched. */

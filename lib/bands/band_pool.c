@@ -84,10 +84,12 @@ struct igl_bands *igl_bands_get(struct igl_context *c)
     long n;
     if (tl || c->work.bands_failed)
         return tl;
-    if (!(tl = calloc(1, sizeof *tl))) {
+    /* aligned as its cache lines are laid out (bands_int.h) */
+    if (!(tl = aligned_alloc(CACHE_LINE, sizeof *tl))) {
         c->work.bands_failed = 1;
         return NULL;
     }
+    memset(tl, 0, sizeof *tl);
     tl->c = c;
     tl->rec = &tl->batch[0];
     igl_batch_clear(&tl->batch[0]);

@@ -221,6 +221,7 @@ static void record_failed(struct igl_context *c, struct igl_batch *b,
     (void)ncmds_state;
     b->used = used;
     b->last_state = 0;
+    b->last_job_state = 0;
     leave(c);
     igl_bands_sync(c);
 }
@@ -403,3 +404,71 @@ failed:
     igl_band_fill_rect(t, &t->clip, f);
 }
 
+
+/* ---- set-up jobs -------------------------------------------------------- */
+
+int igl_bands_defer_open(struct igl_context *c)
+{
+    struct igl_bands *tl = c->work.bands;
+    return tl && tl->threads > 1 && !tl->inside;
+}
+
+/* The batch's job state for fn and state: the last one when the same. */
+static size_t job_state_for(struct igl_batch *b, igl_band_setup_fn *fn,
+                            const void *state, size_t bytes)
+{
+    struct job_state *js;
+    size_t at;
+    if (b->last_job_state) {
+        js = (struct job_state *)(b->arena + b->last_job_state);
+        if (js->fn == fn && js->bytes == bytes &&
+            memcmp((char *)js + JOB_STATE_HEADER, state, bytes) == 0)
+            return b->last_job_state;
+    }
+    if (!(at = arena_take(b, JOB_STATE_HEADER + bytes)))
+        return 0;
+    js = (struct job_state *)(b->arena + at);
+    js->fn = fn;
+    js->bytes = bytes;
+    memcpy((char *)js + JOB_STATE_HEADER, state, bytes);
+    b->last_job_state = at;
+    return at;
+}
+
+int igl_bands_defer_polygon(struct igl_context *c,
+                            const struct igl_raster_target *t,
+                            const double box[4], igl_band_setup_fn *fn,
+                            const void *state, size_t state_bytes,
+                            const void *job, size_t job_bytes)
+{
+    static const struct igl_raster_mode no_mode;
+    struct igl_batch *b;
+    size_t used, st, js, data, b0, b1;
+    /* Like a recorded polygon's: a row more each way than the rows
+     * whose centres it spans, and a little for snapping. */
+    if (!(box[0] <= box[1]) || !(box[2] <= box[3]) ||
+        !(box[1] - box[0] < 1e9) || !(box[3] - box[2] < 1e9) ||
+        !(b = recording(c, t)))
+        return 0;
+    if (!band_range(t, box[2] - 1.25, box[3] + 1.25, &b0, &b1)) {
+        leave(c);
+        return 1;               /* it reaches none of the clip's rows */
+    }
+    used = b->used;
+    /* the jobs' commands share a state of their target alone: the mode
+     * is the job's own */
+    if (!(st = state_for(b, t, &no_mode)) ||
+        !(js = job_state_for(b, fn, state, state_bytes)) ||
+        !(data = arena_take(b, JOB_HEADER + job_bytes)))
+        goto failed;
+    ((struct job_data *)(b->arena + data))->state = js;
+    memcpy(b->arena + data + JOB_HEADER, job, job_bytes);
+    if (add_cmd(b, CMD_JOB, st, data, b0, b1,
+                PRIMITIVE_WORK + (box[1] - box[0]) * (box[3] - box[2])) < 0)
+        goto failed;
+    after_record(c, c->work.bands);
+    return 1;
+failed:
+    record_failed(c, b, used, 0);
+    return 0;
+}

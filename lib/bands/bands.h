@@ -51,6 +51,46 @@ struct igl_band_fill {
 void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
                     const struct igl_band_fill *f);
 
+/* ---- set-up on the drawing threads ----
+ * A polygon's last steps before the rasterizer (the window mapping,
+ * snapping, facing, its colours and mode) may be left to the drawing
+ * threads: the caller records a job and its state (both copied) with
+ * the function that sets it up, and each band the polygon may reach
+ * runs the function when it comes to the job, in drawing order, and
+ * draws what it makes.  The function sees only what was recorded, so the
+ * program may change any state meanwhile; it must give the bits the
+ * caller's own steps give (docs/design.md, "Set-up on the drawing
+ * threads"). */
+
+/* Where a set-up function's polygon goes. */
+struct igl_band_out;
+
+/* Sets up one job (state and job as recorded) and hands its polygon, if
+ * one is left to draw, to igl_band_out_polygon.  Runs on any thread, as
+ * often as the polygon's bands: it may read nothing but its arguments. */
+typedef void igl_band_setup_fn(const void *state, const void *job,
+                               struct igl_band_out *out);
+
+/* Whether polygons may be left to the threads now: the threads draw and
+ * the program's thread is not inside the bands (a signal handler's
+ * drawing).  A cheap test, made before building a job. */
+int igl_bands_defer_open(struct igl_context *c);
+
+/* Records a job drawing into t whose polygon lies inside the window
+ * pixels box (x0, x1, y0, y1; within a pixel of its snapped vertices):
+ * 1, or 0 when it cannot (no threads, memory), and the caller then takes
+ * the polygon its own way. */
+int igl_bands_defer_polygon(struct igl_context *c,
+                            const struct igl_raster_target *t,
+                            const double box[4], igl_band_setup_fn *fn,
+                            const void *state, size_t state_bytes,
+                            const void *job, size_t job_bytes);
+
+/* From a set-up function: its polygon, drawn with mode m. */
+void igl_band_out_polygon(struct igl_band_out *out,
+                          const struct igl_raster_mode *m,
+                          const struct igl_raster_polygon *p);
+
 /* Returns when everything recorded so far is in the framebuffer. */
 void igl_bands_sync(struct igl_context *c);
 

@@ -24,7 +24,7 @@
 
 /* ---- a batch's commands, as bands.c records and band_draw.c reads them */
 
-enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL };
+enum cmd_kind { CMD_POLYGON, CMD_LINE, CMD_POINT, CMD_FILL, CMD_JOB };
 
 /* Where and how a run of primitives draws: the target and mode as given,
  * less what belongs to one primitive (struct prim_fields), the pattern
@@ -78,6 +78,21 @@ struct fill_data {
     struct igl_band_fill f;    /* f.m is the state's mode */
 };
 
+/* A set-up job (bands.h): where its run's state lies, then (at
+ * JOB_HEADER) the job's own bytes. */
+struct job_data {
+    size_t state;               /* arena offset of its struct job_state */
+};
+#define JOB_HEADER 8
+
+/* The state a run of set-up jobs shares: the function and, at
+ * JOB_STATE_HEADER, its state's bytes. */
+struct job_state {
+    igl_band_setup_fn *fn;
+    size_t bytes;
+};
+#define JOB_STATE_HEADER 16
+
 #define ALIGN 16
 
 /* One recorded primitive: its kind and where its state and data lie in
@@ -93,8 +108,16 @@ struct igl_band {
     size_t n, cap;
 };
 
+/* Each batch on cache lines of its own (CACHE_LINE), and the band
+ * state's fields that the program's thread writes for every primitive
+ * on others than those the drawing threads write: a line both write
+ * moves between their cores at every primitive (false sharing), and a
+ * 2-core machine drew small triangles slower with two threads than with
+ * one. */
+#define CACHE_LINE 64
+
 struct igl_batch {
-    char *arena;
+    _Alignas(CACHE_LINE) char *arena;
     size_t used, arena_cap;
     struct igl_cmd *cmds;
     size_t ncmds, cmds_cap;
@@ -102,6 +125,7 @@ struct igl_batch {
     size_t nbands, bands_cap;
     int width, height;          /* the largest framebuffer drawn into */
     size_t last_state;          /* arena offset, for reuse */
+    size_t last_job_state;      /* the same for set-up jobs */
     double work;                /* estimated pixels touched */
 };
 
@@ -109,14 +133,15 @@ struct igl_bands {
     struct igl_context *c;
     int threads;                /* rasterizing threads; 1 draws at once */
     struct igl_batch batch[2];
-    struct igl_batch *rec;      /* the one being recorded */
+    /* the program's thread's */
+    _Alignas(CACHE_LINE) struct igl_batch *rec; /* the one being recorded */
     /* The program's thread is recording or syncing (its signal handlers
      * may run meanwhile; the workers take no signals). */
     volatile sig_atomic_t inside;
 
     /* the pool: lock guards everything below but busy, a hint read
      * without it */
-    pthread_mutex_t lock;
+    _Alignas(CACHE_LINE) pthread_mutex_t lock;
     pthread_cond_t wake;        /* a batch for the workers, or quit */
     pthread_cond_t done;        /* the running batch is drawn */
     pthread_t *workers;

@@ -98,8 +98,7 @@ static inline void vertex_fast(struct igl_context *c, const float *v,
 {
     struct igl_state *st = igl_prim_open_polygon(c);
     if (st && igl_immediate(c)) {
-        const float obj[4] = { v[0], v[1], z, w };
-        igl_prim_polygon_vertex(c, st, obj);
+        igl_prim_polygon_vertex(c, st, v[0], v[1], z, w);
     } else {
         vertex_in(c, v[0], v[1], z, w);
     }

@@ -71,11 +71,11 @@ static int lit_in_rgb(struct igl_context *c, const struct igl_state *st)
 }
 
 /* The vertex's eye-space position, for local lights and viewers. */
-static void eye_point(const struct igl_state *st, const float obj[4],
-                      float eye[3])
+static void eye_point(const struct igl_state *st, float x, float y, float z,
+                      float w, float eye[3])
 {
     float e[4];
-    igl_mat4_apply(igl_matrix_modelview(&st->m), obj, e);
+    igl_mat4_apply_xyzw(igl_matrix_modelview(&st->m), x, y, z, w, e);
     for (int k = 0; k < 3; k++)
         eye[k] = e[3] != 0.0f && e[3] != 1.0f ? e[k] / e[3] : e[k];
 }
@@ -84,17 +84,19 @@ static void eye_point(const struct igl_state *st, const float obj[4],
  * its own is left pending until its normal is known (and keeps its eye
  * point for then, whatever lighting is bound by that time). */
 static void make_vertex(struct igl_context *c, struct igl_state *st,
-                        const float obj[4], struct igl_vertex *v)
+                        float x, float y, float z, float w,
+                        struct igl_vertex *v)
 {
     if (st->m.dirty)
         igl_matrix_update(&st->m);
-    igl_mat4_apply((const float (*)[4])st->m.object_to_clip, obj, v->clip);
+    igl_mat4_apply_xyzw((const float (*)[4])st->m.object_to_clip, x, y, z, w,
+                        v->clip);
     v->pending_normal = 0;
     if (st->last_attribute == IGL_LAST_NORMAL && igl_light_enabled(st) &&
         lit_in_rgb(c, st)) {
         int pending = in_polygon(&st->as) && !st->as.normal_since_vertex;
         if (pending || igl_light_needs_eye(c, st))
-            eye_point(st, obj, v->eye);
+            eye_point(st, x, y, z, w, v->eye);
         if (pending)
             v->pending_normal = 1;
         else
@@ -144,14 +146,14 @@ static inline void resolve_pending(struct igl_context *c,
 
 /* Makes a polygon's next vertex in place at the end of its list. */
 static void polygon_vertex(struct igl_context *c, struct igl_state *st,
-                           const float obj[4])
+                           float x, float y, float z, float w)
 {
     struct igl_assembly *as = &st->as;
     struct igl_vertex made, *v;
     /* Made before the list grows: lighting may warn, and a warning
      * handler that adds vertices would move the list under a vertex made
      * in place (the re-entry rule, docs/design.md). */
-    make_vertex(c, st, obj, &made);
+    make_vertex(c, st, x, y, z, w, &made);
     v = as->verts;
     if ((size_t)as->count >= as->cap)
         v = igl_grow(as->verts, &as->cap, (size_t)as->count + 1, sizeof *v);
@@ -378,7 +380,6 @@ void igl_prim_vertex(struct igl_context *c, float x, float y, float z,
                      float wc)
 {
     struct igl_window *w = igl_window_for(c, "v3f");
-    float obj[4] = { x, y, z, wc };
     struct igl_vertex v;
     if (!w)
         return;
@@ -388,10 +389,10 @@ void igl_prim_vertex(struct igl_context *c, float x, float y, float z,
         return;
     }
     if (in_polygon(&w->st.as)) {
-        polygon_vertex(c, &w->st, obj);
+        polygon_vertex(c, &w->st, x, y, z, wc);
         return;
     }
-    make_vertex(c, &w->st, obj, &v);
+    make_vertex(c, &w->st, x, y, z, wc, &v);
     switch (w->st.as.prim) {
     case IGL_PRIM_TMESH:
         tmesh_vertex(c, w, &v);
@@ -445,11 +446,11 @@ void igl_prim_finish(struct igl_context *c, struct igl_window *w)
 void igl_prim_make_vertex(struct igl_context *c, struct igl_state *st,
                           const float obj[4], struct igl_vertex *v)
 {
-    make_vertex(c, st, obj, v);
+    make_vertex(c, st, obj[0], obj[1], obj[2], obj[3], v);
 }
 
 void igl_prim_polygon_vertex(struct igl_context *c, struct igl_state *st,
-                             const float obj[4])
+                             float x, float y, float z, float w)
 {
-    polygon_vertex(c, st, obj);
+    polygon_vertex(c, st, x, y, z, w);
 }

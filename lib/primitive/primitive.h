@@ -45,9 +45,10 @@ static inline struct igl_state *igl_prim_open_polygon(
     return w && w->st.as.prim == IGL_PRIM_POLYGON ? &w->st : NULL;
 }
 
-/* Appends the open polygon's next vertex. */
+/* Appends the open polygon's next vertex (x, y, z, w): four values, not
+ * an array (igl_mat4_apply_xyzw says why). */
 void igl_prim_polygon_vertex(struct igl_context *c, struct igl_state *st,
-                             const float obj[4]);
+                             float x, float y, float z, float w);
 /* ---- end of the short way ---- */
 
 /* ops (see ops.def) */

@@ -7,13 +7,18 @@
  * handed to the current sink (route.h): the framebuffer when drawing,
  * the selection stage when picking, selecting or feeding back.  Which
  * sink that is was decided when the mode began; nothing here asks.
+ * A polygon inside the view volume on its way to the framebuffer may
+ * have its last steps done on the drawing threads instead (bands.h):
+ * the same function does them there as here.
  */
 #include "primitive.h"
 #include "primitive_int.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
+#include "bands.h"
 #include "clip.h"
 #include "cmap.h"
 #include "fragment.h"
@@ -68,6 +73,170 @@ static const struct igl_clip_vertex *clip_vertices(struct igl_context *c,
     return igl_clip_polygon(&c->work.clip, cv, n, twoside ? 8 : 4, m);
 }
 
+/* A polygon's steps after clipping, the same on every thread: its m
+ * vertices (positions pos, front and back colours, each stride bytes
+ * from the last) mapped to the window and snapped into X, Y, Z, then
+ * faced and given the colours of the side shown in col.  Returns 0 when
+ * backface or frontface culls it, else 1 with *back set when two-sided
+ * lighting shows its back. */
+static int window_polygon(const struct igl_window_map *map, int backface,
+                          int frontface, int twoside, long m,
+                          const float *pos, const float *front,
+                          const float *back_colors, size_t stride,
+                          int32_t *X, int32_t *Y, double *Z,
+                          float (*col)[4], int *back)
+{
+    double area;
+    for (long i = 0; i < m; i++) {
+        double win[3];
+        igl_window_map_point(map, (const float *)((const char *)pos +
+                                                  (size_t)i * stride), win);
+        X[i] = igl_raster_snap((float)win[0]);
+        Y[i] = igl_raster_snap((float)win[1]);
+        Z[i] = win[2];
+    }
+    /* Facing is decided on the snapped coordinates the fill uses:
+     * counter-clockwise on the y-up screen is front (backface(3G)). */
+    area = igl_raster_area2(X, Y, (int)m);
+    if ((backface && area < 0) || (frontface && area > 0))
+        return 0;
+    *back = twoside && area < 0;
+    for (long i = 0; i < m; i++)
+        memcpy(col[i], (const char *)(*back ? back_colors : front) +
+                       (size_t)i * stride, sizeof col[i]);
+    return 1;
+}
+
+/* ---- set-up on the drawing threads ------------------------------------ */
+
+/* The most vertices a polygon left to the threads may have: its arrays
+ * are on the stack there. */
+#define SETUP_MOST_VERTICES 32
+/* The longest polygon stipple (defpattern(3G): 64 rows of 4 shorts). */
+#define SETUP_PATTERN_SHORTS (64 * 4)
+
+/* What the set-up reads besides the polygon, copied with each run of
+ * polygons that share it: the viewport mapping, the culling, two-sided
+ * lighting and the polygon mode (flat colour zero, its pattern's rows in
+ * pattern, pattern_shorts of them, the pointer NULL). */
+struct setup_state {
+    struct igl_window_map map;
+    int backface, frontface, twoside;
+    int pattern_shorts;
+    struct igl_raster_mode mode;
+    unsigned short pattern[SETUP_PATTERN_SHORTS];
+};
+
+/* One polygon: n vertices, each its clip-space position and front
+ * colour, then its back colour when two-sided lighting is on (vertex
+ * floats apart), and which of them flat shading takes.  Kept small: the
+ * drawing thread reads it from another core's cache. */
+struct setup_job {
+    int n, flat;
+    float v[];
+};
+
+static size_t setup_vertex_floats(int twoside)
+{
+    return twoside ? 12 : 8;
+}
+
+/* Runs on a drawing thread (igl_band_setup_fn): reads only its state
+ * and job. */
+static void setup_on_thread(const void *state, const void *job,
+                            struct igl_band_out *out)
+{
+    const struct setup_state *s = state;
+    const struct setup_job *j = job;
+    size_t stride = setup_vertex_floats(s->twoside);
+    const float *flat = j->v + (size_t)j->flat * stride;
+    int32_t X[SETUP_MOST_VERTICES], Y[SETUP_MOST_VERTICES];
+    double Z[SETUP_MOST_VERTICES];
+    float col[SETUP_MOST_VERTICES][4];
+    struct igl_raster_mode mode;
+    struct igl_raster_polygon poly;
+    int back;
+    if (!window_polygon(&s->map, s->backface, s->frontface, s->twoside,
+                        j->n, j->v, j->v + 4, j->v + 8,
+                        stride * sizeof *j->v, X, Y, Z, col, &back))
+        return;
+    mode = s->mode;
+    if (s->pattern_shorts)
+        mode.pattern = s->pattern;
+    memcpy(mode.flat_color, flat + (back ? 8 : 4), sizeof mode.flat_color);
+    poly.n = j->n;
+    poly.X = X;
+    poly.Y = Y;
+    poly.z = Z;
+    poly.color = (const float (*)[4])col;
+    igl_band_out_polygon(out, &mode, &poly);
+}
+
+/* Leaves polygon v[0..n-1] (inside the view volume, no user clip planes,
+ * no depth cue) to the drawing threads when the sink lets it: 1, or 0
+ * when it must go the usual way. */
+static int defer_polygon(struct igl_context *c, struct igl_window *w,
+                         const struct igl_sink *sink,
+                         const struct igl_vertex *v, long n, long flat,
+                         int twoside, int inclusive)
+{
+    const struct igl_state *st = &w->st;
+    struct igl_raster_target t;
+    struct setup_state s;
+    union {                     /* a job with room for its vertices */
+        struct setup_job j;
+        float room[2 + SETUP_MOST_VERTICES * 12];
+    } job;
+    size_t stride = setup_vertex_floats(twoside);
+    size_t pattern_bytes = 0;
+    double box[4];
+    if (n > SETUP_MOST_VERTICES || !sink->defer_target ||
+        !igl_bands_defer_open(c))
+        return 0;
+    memset(&s, 0, offsetof(struct setup_state, pattern));
+    igl_fragment_mode(c, w, &s.mode, 1, inclusive);
+    if (s.mode.pattern) {
+        pattern_bytes = (size_t)s.mode.pattern_size *
+                        (size_t)(s.mode.pattern_size / 16) * sizeof *s.pattern;
+        if (pattern_bytes > sizeof s.pattern)
+            return 0;
+        memcpy(s.pattern, s.mode.pattern, pattern_bytes);
+        s.pattern_shorts = (int)(pattern_bytes / sizeof *s.pattern);
+        s.mode.pattern = NULL;
+    }
+    memset(s.mode.flat_color, 0, sizeof s.mode.flat_color);
+    if (!sink->defer_target(c, w, &t))
+        return 0;
+    igl_viewport_map(st, &s.map);
+    box[0] = box[2] = HUGE_VAL;
+    box[1] = box[3] = -HUGE_VAL;
+    for (long i = 0; i < n; i++) {
+        double win[3];
+        igl_window_map_point(&s.map, v[i].clip, win);
+        box[0] = fmin(box[0], win[0]);
+        box[1] = fmax(box[1], win[0]);
+        box[2] = fmin(box[2], win[1]);
+        box[3] = fmax(box[3], win[1]);
+    }
+    s.backface = st->backface != 0;
+    s.frontface = st->frontface != 0;
+    s.twoside = twoside;
+    job.j.n = (int)n;
+    job.j.flat = (int)flat;
+    for (long i = 0; i < n; i++) {
+        float *jv = job.j.v + (size_t)i * stride;
+        memcpy(jv, v[i].clip, sizeof v[i].clip);
+        memcpy(jv + 4, v[i].front, sizeof v[i].front);
+        if (twoside)
+            memcpy(jv + 8, v[i].back, sizeof v[i].back);
+    }
+    return igl_bands_defer_polygon(c, &t, box, setup_on_thread, &s,
+                                   offsetof(struct setup_state, pattern) +
+                                   pattern_bytes, &job,
+                                   offsetof(struct setup_job, v) +
+                                   (size_t)n * stride * sizeof *job.j.v);
+}
+
 /* Clips, projects, snaps, culls and routes one polygon.  flat is the
  * index of the vertex whose colour a flat-shaded polygon takes.  A
  * polygon inside the view volume (most of them) goes straight from its
@@ -87,7 +256,7 @@ void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
     struct igl_raster_polygon poly;
     struct igl_window_map map;
     int32_t *X, *Y;
-    double *Z, area, planes[IGL_USER_CLIP_PLANES][4];
+    double *Z, planes[IGL_USER_CLIP_PLANES][4];
     float (*col)[4];
     int back, np = igl_prim_user_planes(c, st, planes);
 
@@ -95,6 +264,9 @@ void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
         return;
     for (long i = 0; i < n; i++)
         inside &= igl_clip_inside(v[i].clip);
+    if (inside && !np && !st->depthcue &&
+        defer_polygon(c, w, sink, v, n, flat, twoside, inclusive))
+        return;
     if (!inside && sink->note_clip)
         for (long i = 0; i < n; i++)
             sink->note_clip(c, v[i].clip);
@@ -117,22 +289,13 @@ void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
     X = (int32_t *)(Z + m);
     Y = X + m;
     igl_viewport_map(st, &map);
-    for (long i = 0; i < m; i++) {
-        double win[3];
-        igl_window_map_point(&map, out ? out[i].p : v[i].clip, win);
-        X[i] = igl_raster_snap((float)win[0]);
-        Y[i] = igl_raster_snap((float)win[1]);
-        Z[i] = win[2];
-    }
-    /* Facing is decided on the snapped coordinates the fill uses:
-     * counter-clockwise on the y-up screen is front (backface(3G)). */
-    area = igl_raster_area2(X, Y, (int)m);
-    if ((st->backface && area < 0) || (st->frontface && area > 0))
+    if (out ? !window_polygon(&map, st->backface, st->frontface, twoside, m,
+                              out[0].p, out[0].a, out[0].a + 4, sizeof *out,
+                              X, Y, Z, col, &back)
+            : !window_polygon(&map, st->backface, st->frontface, twoside, m,
+                              v[0].clip, v[0].front, v[0].back, sizeof *v,
+                              X, Y, Z, col, &back))
         return;
-    back = twoside && area < 0;
-    for (long i = 0; i < m; i++)
-        memcpy(col[i], out ? out[i].a + (back ? 4 : 0)
-                           : back ? v[i].back : v[i].front, sizeof col[i]);
     igl_fragment_mode(c, w, &mode, 1, inclusive);
     memcpy(mode.flat_color, back ? v[flat].back : v[flat].front,
            sizeof mode.flat_color);

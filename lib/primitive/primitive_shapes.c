@@ -26,8 +26,7 @@ static void set_cpos(struct igl_state *st, float x, float y, float z)
 static void old_vertex(struct igl_context *c, struct igl_window *w, float x,
                        float y, float z)
 {
-    float obj[4] = { x, y, z, 1.0f };
-    igl_prim_polygon_vertex(c, &w->st, obj);
+    igl_prim_polygon_vertex(c, &w->st, x, y, z, 1.0f);
     set_cpos(&w->st, x, y, z);
 }
 

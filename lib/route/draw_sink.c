@@ -157,9 +157,22 @@ static void draw_point(struct igl_context *c, struct igl_window *w,
     point_square(c, &t, m, st->pntsize, p, z, col);
 }
 
+/* Nothing here needs a filled polygon's window coordinates unless the
+ * screen box is tracked or polymode outlines it; the window is marked
+ * drawn into now, as draw_polygon would. */
+static int defer_target(struct igl_context *c, struct igl_window *w,
+                        struct igl_raster_target *t)
+{
+    const struct igl_state *st = &w->st;
+    if (st->scrbox_mode || (st->polymode != 0 && st->polymode != PYM_FILL))
+        return 0;
+    return target(c, w, t);
+}
+
 const struct igl_sink igl_draw_sink = {
     .note_clip = NULL,
     .polygon = draw_polygon,
     .line = draw_line,
     .point = draw_point,
+    .defer_target = defer_target,
 };

@@ -43,6 +43,11 @@ struct igl_sink {
     void (*point)(struct igl_context *c, struct igl_window *w,
                   const struct igl_raster_mode *m, const float p[2],
                   double z, const float col[4]);
+    /* Whether a polygon may skip polygon() and have its last steps done
+     * on the drawing threads (bands.h), drawing into the target it fills
+     * in: NULL, or 0, when the sink must see its window coordinates. */
+    int (*defer_target)(struct igl_context *c, struct igl_window *w,
+                        struct igl_raster_target *t);
 };
 
 /* The draw sink: the framebuffer, through the bands (draw_sink.c). */

@@ -637,28 +637,40 @@ static void add_infinite_term(const struct igl_light_setup *s,
     }
 }
 
-/* Each channel of the colour is clamped to 0..1. */
-static inline void clamped(const float c[3], float alpha, float out[4])
+/* Each channel of the colour is clamped to 0..1, into out and, when
+ * not NULL, also.  Stored twice rather than copied: out was just stored
+ * a float at a time, and one wide load of it would wait for every store
+ * before it (igl_mat4_apply_xyzw, matrix.h). */
+static inline void clamped(const float c[3], float alpha, float out[4],
+                           float *also)
 {
-    out[0] = clamp01(c[0]);
-    out[1] = clamp01(c[1]);
-    out[2] = clamp01(c[2]);
-    out[3] = clamp01(alpha);
+    float r = clamp01(c[0]), g = clamp01(c[1]), b = clamp01(c[2]);
+    float a = clamp01(alpha);
+    out[0] = r;
+    out[1] = g;
+    out[2] = b;
+    out[3] = a;
+    if (also) {
+        also[0] = r;
+        also[1] = g;
+        also[2] = b;
+        also[3] = a;
+    }
 }
 
 /* The colour under infinite lights and the infinite viewer only, its
  * sums kept in registers. */
 static void evaluate_infinite(const struct igl_light_setup *s,
-                              const float n[3], float out[4])
+                              const float n[3], float out[4], float *also)
 {
     float c[3] = { s->base[0], s->base[1], s->base[2] };
     for (int i = 0; i < s->nterms; i++)
         add_infinite_term(s, &s->term[i], n, c);
-    clamped(c, s->alpha, out);
+    clamped(c, s->alpha, out, also);
 }
 
 static void evaluate_any(const struct igl_light_setup *s, const float eye[3],
-                         const float n[3], float out[4])
+                         const float n[3], float out[4], float *also)
 {
     float c[3] = { s->base[0], s->base[1], s->base[2] };
     float v[3] = { 0, 0, 1 };
@@ -670,16 +682,17 @@ static void evaluate_any(const struct igl_light_setup *s, const float eye[3],
     }
     for (int i = 0; i < s->nterms; i++)
         add_term(s, &s->term[i], eye, v, n, c);
-    clamped(c, s->alpha, out);
+    clamped(c, s->alpha, out, also);
 }
 
+/* The colour into out (and also, when not NULL). */
 static void evaluate(const struct igl_light_setup *s, const float eye[3],
-                     const float n[3], float out[4])
+                     const float n[3], float out[4], float *also)
 {
     if (s->needs_eye)
-        evaluate_any(s, eye, n, out);
+        evaluate_any(s, eye, n, out, also);
     else
-        evaluate_infinite(s, n, out);
+        evaluate_infinite(s, n, out, also);
 }
 
 /* Builds the front setup if it is stale; the back one shares its lights
@@ -704,7 +717,8 @@ void igl_light_vertex(struct igl_context *c, struct igl_state *st,
 {
     struct igl_lighting *l = &st->light;
     const struct igl_light_setup *fs = front_setup(c, st);
-    evaluate(fs, eye, normal, front);
+    /* one-sided: the back colour is the front's */
+    evaluate(fs, eye, normal, front, back && !fs->twoside ? back : NULL);
     if (back && fs->twoside) {
         /* Two-sided lighting lights back faces with the reversed normal
          * and BACKMATERIAL when one is bound. */
@@ -712,8 +726,6 @@ void igl_light_vertex(struct igl_context *c, struct igl_state *st,
         if (!l->back_setup.valid)
             build_setup(c, st, l->backmaterial ? &l->back : &l->front,
                         &l->back_setup);
-        evaluate(&l->back_setup, eye, rn, back);
-    } else if (back) {
-        memcpy(back, front, 4 * sizeof(float));
+        evaluate(&l->back_setup, eye, rn, back, NULL);
     }
 }

@@ -55,11 +55,14 @@ void igl_mat4_identity(float m[4][4]);
 
 /* p' = p M for a point (x, y, z, w).  Written out column by column so
  * that compilers do the four columns at once; each column's sum is still
- * taken in the order x, y, z, w. */
-static inline void igl_mat4_apply(const float m[4][4], const float p[4],
-                                  float out[4])
+ * taken in the order x, y, z, w.  The point comes as four values: a
+ * point just stored as four floats and loaded as one vector cannot be
+ * forwarded from the stores, and the load then waits for every store
+ * before it to reach the cache (with the bands' on another core, most of
+ * a small triangle's time on two threads). */
+static inline void igl_mat4_apply_xyzw(const float m[4][4], float x, float y,
+                                       float z, float w, float out[4])
 {
-    float x = p[0], y = p[1], z = p[2], w = p[3];
     float o0 = x * m[0][0] + y * m[1][0] + z * m[2][0] + w * m[3][0];
     float o1 = x * m[0][1] + y * m[1][1] + z * m[2][1] + w * m[3][1];
     float o2 = x * m[0][2] + y * m[1][2] + z * m[2][2] + w * m[3][2];
@@ -68,6 +71,12 @@ static inline void igl_mat4_apply(const float m[4][4], const float p[4],
     out[1] = o1;
     out[2] = o2;
     out[3] = o3;
+}
+
+static inline void igl_mat4_apply(const float m[4][4], const float p[4],
+                                  float out[4])
+{
+    igl_mat4_apply_xyzw(m, p[0], p[1], p[2], p[3], out);
 }
 
 /* out = m^-1 in double; -1 when m is singular. */
