@@ -117,11 +117,16 @@ int igl_pool_busy(struct igl_bands *tl)
 /* ---- drawing bands ---------------------------------------------------- */
 
 /* With the lock held and a band left to claim: claims it and draws it
- * without the lock; the last band done makes the pool idle. */
-static void draw_next_band(struct igl_bands *tl, struct igl_raster_work *work)
+ * without the lock; the last band done makes the pool idle.  Workers
+ * claim from the bottom band up, the program's thread (when it waits)
+ * from the top down: so a band tends to be drawn by the same core batch
+ * after batch and frame after frame, and its colour and z stay in that
+ * core's caches instead of crossing to the other's. */
+static void draw_next_band(struct igl_bands *tl, struct igl_raster_work *work,
+                           int from_top)
 {
     struct igl_batch *b = tl->running;
-    size_t band = tl->next_band++;
+    size_t band = from_top ? --tl->top_band : tl->next_band++;
     pthread_mutex_unlock(&tl->lock);
     igl_batch_draw_band(b, band, work);
     pthread_mutex_lock(&tl->lock);
@@ -134,17 +139,17 @@ static void draw_next_band(struct igl_bands *tl, struct igl_raster_work *work)
 
 static int band_waiting(const struct igl_bands *tl)
 {
-    return tl->running && tl->next_band < tl->running->nbands;
+    return tl->running && tl->next_band < tl->top_band;
 }
 
-/* With the lock held: returns when no batch runs, drawing bands
- * meanwhile. */
+/* With the lock held, on the program's thread: returns when no batch
+ * runs, drawing bands meanwhile. */
 static void wait_idle_locked(struct igl_bands *tl,
                              struct igl_raster_work *work)
 {
     while (tl->running) {
         if (band_waiting(tl))
-            draw_next_band(tl, work);
+            draw_next_band(tl, work, 1);
         else
             pthread_cond_wait(&tl->done, &tl->lock);
     }
@@ -160,7 +165,7 @@ static void *worker(void *arg)
             pthread_cond_wait(&tl->wake, &tl->lock);
         if (tl->quit)
             break;
-        draw_next_band(tl, &work);
+        draw_next_band(tl, &work, 0);
     }
     pthread_mutex_unlock(&tl->lock);
     free(work.buf);
@@ -219,6 +224,7 @@ void igl_bands_submit(struct igl_context *c, struct igl_bands *tl)
     start_workers(tl);
     tl->running = b;
     tl->next_band = 0;
+    tl->top_band = b->nbands;
     tl->bands_left = b->nbands;
     atomic_store_explicit(&tl->busy, 1, memory_order_relaxed);
     pthread_cond_broadcast(&tl->wake);

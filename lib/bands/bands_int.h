@@ -148,7 +148,8 @@ struct igl_bands {
     int nworkers;
     int quit;
     struct igl_batch *running;  /* NULL when idle */
-    size_t next_band, bands_left;
+    size_t next_band, top_band;  /* the bands not yet claimed */
+    size_t bands_left;
     atomic_int busy;
 };
 
