@@ -65,6 +65,12 @@ long bench_covered_pixels(unsigned int background);
  * against their machine. */
 void bench_print_machine(FILE *fp);
 
+/* How long a cache line takes from one thread to another and back, in
+ * ns (two threads passing a counter; a virtual machine's cores may sit
+ * near or far apart, and what two drawing threads share costs as much).
+ * -1 when no thread can be started. */
+double bench_core_round_trip_ns(void);
+
 /* CPU model name from /proc/cpuinfo, for CSV columns. */
 const char *bench_cpu_model(void);
 int bench_cpu_count(void);

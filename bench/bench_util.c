@@ -8,7 +8,9 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -147,6 +149,50 @@ int bench_cpu_count(void)
     return cpu_count;
 }
 
+/* ---- how far apart the cores are ----------------------------------------- */
+
+#define PING_ROUNDS 20000
+#define PING_BATCHES 5
+
+static _Alignas(64) atomic_long ping_flag;
+
+/* The other side: answers each odd value with the next even one. */
+static void *ping_answer(void *arg)
+{
+    long rounds = *(const long *)arg;
+    for (long i = 0; i < rounds; i++) {
+        while (atomic_load_explicit(&ping_flag, memory_order_acquire) !=
+               2 * i + 1)
+            ;
+        atomic_store_explicit(&ping_flag, 2 * i + 2, memory_order_release);
+    }
+    return NULL;
+}
+
+double bench_core_round_trip_ns(void)
+{
+    double ns[PING_BATCHES];
+    long rounds = PING_ROUNDS;
+    for (int b = 0; b < PING_BATCHES; b++) {
+        pthread_t t;
+        double t0;
+        atomic_store(&ping_flag, 0);
+        if (pthread_create(&t, NULL, ping_answer, &rounds) != 0)
+            return -1;
+        t0 = bench_now();
+        for (long i = 0; i < rounds; i++) {
+            atomic_store_explicit(&ping_flag, 2 * i + 1,
+                                  memory_order_release);
+            while (atomic_load_explicit(&ping_flag, memory_order_acquire) !=
+                   2 * i + 2)
+                ;
+        }
+        ns[b] = (bench_now() - t0) * 1e9 / (double)rounds;
+        pthread_join(t, NULL);
+    }
+    return bench_median(ns, PING_BATCHES);
+}
+
 void bench_print_machine(FILE *fp)
 {
     char version[12] = "";
@@ -162,6 +208,11 @@ void bench_print_machine(FILE *fp)
 #endif
     fprintf(fp, "# flags (library and bench): %s\n", BENCH_CFLAGS);
     fprintf(fp, "# library: libirisgl %s\n", version);
+    if (bench_cpu_count() > 1)
+        fprintf(fp, "# cores: a cache line from one thread to another and "
+                    "back takes %.0f ns (median of %d x %d round trips); "
+                    "the figures on several threads move with it\n",
+                bench_core_round_trip_ns(), PING_BATCHES, PING_ROUNDS);
 }
 
 /* Referenced weakly, under names of their own so that the header's
