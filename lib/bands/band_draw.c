@@ -31,7 +31,6 @@ void igl_batch_clear(struct igl_batch *b)
 void igl_batch_free(struct igl_batch *b)
 {
     free(b->arena);
-    free(b->cmds);
     for (size_t i = 0; i < b->bands_cap; i++)
         free(b->bands[i].cmd);
     free(b->bands);
@@ -200,28 +199,23 @@ void igl_band_out_polygon(struct igl_band_out *out,
     igl_raster_fill_polygon(out->t, m, p);
 }
 
-/* How far ahead a band's commands, and their data, are fetched. */
-#define PREFETCH_CMDS 16
+/* How far ahead a band's commands' data is fetched. */
 #define PREFETCH_DATA 8
 
 void igl_batch_draw_band(const struct igl_batch *b, size_t band,
                          struct igl_raster_work *work)
 {
     const struct igl_band *bd = &b->bands[band];
-    const struct igl_cmd *cmds = b->cmds;
     struct band_state bs;
     bs.state = 0;
     for (size_t i = 0; i < bd->n; i++) {
-        const struct igl_cmd *cm = &cmds[bd->cmd[i]];
+        const struct igl_cmd *cm = &bd->cmd[i];
         /* The batch was written on the program's thread, so its lines
-         * sit in another core's cache, and the list is read through two
-         * indirections no hardware prefetcher follows: the commands a
-         * few ahead are fetched now (the band's wait was most of its
-         * time without). */
-        if (i + PREFETCH_CMDS < bd->n)
-            __builtin_prefetch(&cmds[bd->cmd[i + PREFETCH_CMDS]]);
+         * sit in another core's cache: the data of the commands a few
+         * ahead is fetched now (the band's wait was most of its time
+         * without). */
         if (i + PREFETCH_DATA < bd->n) {
-            const char *ahead = b->arena + cmds[bd->cmd[i + PREFETCH_DATA]].data;
+            const char *ahead = b->arena + bd->cmd[i + PREFETCH_DATA].data;
             __builtin_prefetch(ahead);
             __builtin_prefetch(ahead + 64);
             __builtin_prefetch(ahead + 128);

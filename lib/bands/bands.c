@@ -46,7 +46,7 @@ static size_t arena_take(struct igl_batch *b, size_t size)
     size_t at = (b->used + ALIGN - 1) & ~(size_t)(ALIGN - 1);
     if (at < ALIGN)
         at = ALIGN;
-    if (at + size < at)
+    if (at + size < at || at + size > UINT32_MAX)
         return 0;
     char *a = igl_grow(b->arena, &b->arena_cap, at + size, 1);
     if (!a)
@@ -155,24 +155,17 @@ static int bands_cover(struct igl_batch *b, const struct igl_raster_target *t)
 static int add_cmd(struct igl_batch *b, int kind, size_t state, size_t data,
                    size_t b0, size_t b1, double work)
 {
-    struct igl_cmd *cm;
+    struct igl_cmd cm = { (uint32_t)kind, (uint32_t)state, (uint32_t)data };
     for (size_t i = b0; i <= b1; i++) {
         struct igl_band *bd = &b->bands[i];
-        uint32_t *list = igl_grow(bd->cmd, &bd->cap, bd->n + 1, sizeof *list);
+        struct igl_cmd *list = igl_grow(bd->cmd, &bd->cap, bd->n + 1,
+                                        sizeof *list);
         if (!list)
             return -1;
         bd->cmd = list;
     }
-    if (b->ncmds >= 0xffffffffu ||
-        !(cm = igl_grow(b->cmds, &b->cmds_cap, b->ncmds + 1, sizeof *cm)))
-        return -1;
-    b->cmds = cm;
-    cm += b->ncmds;
-    cm->kind = kind;
-    cm->state = state;
-    cm->data = data;
     for (size_t i = b0; i <= b1; i++)
-        b->bands[i].cmd[b->bands[i].n++] = (uint32_t)b->ncmds;
+        b->bands[i].cmd[b->bands[i].n++] = cm;
     b->ncmds++;
     b->work += work;
     return 0;

@@ -96,15 +96,19 @@ struct job_state {
 #define ALIGN 16
 
 /* One recorded primitive: its kind and where its state and data lie in
- * the batch's arena. */
+ * the batch's arena (offsets: an arena stays far below 4 GB, since a
+ * batch is handed over past BATCH_BYTES and arena_take refuses more). */
 struct igl_cmd {
-    int kind;
-    size_t state, data;
+    uint32_t kind;
+    uint32_t state, data;
 };
 
-/* The commands reaching one band, in drawing order. */
+/* The commands reaching one band, in drawing order, each a copy: a
+ * band's thread reads one list straight through (which the hardware
+ * prefetches) instead of looking each command up, a miss on a line the
+ * program's core wrote. */
 struct igl_band {
-    uint32_t *cmd;
+    struct igl_cmd *cmd;
     size_t n, cap;
 };
 
@@ -119,8 +123,7 @@ struct igl_band {
 struct igl_batch {
     _Alignas(CACHE_LINE) char *arena;
     size_t used, arena_cap;
-    struct igl_cmd *cmds;
-    size_t ncmds, cmds_cap;
+    size_t ncmds;               /* commands recorded */
     struct igl_band *bands;
     size_t nbands, bands_cap;
     int width, height;          /* the largest framebuffer drawn into */
