@@ -121,6 +121,7 @@ bench-mesa-run: $(BENCH_DIR)/sidebyside
 	$(if $(OSMESA_LIBS),,$(error no OSMesa found by pkg-config after installing libosmesa6-dev))
 	@mkdir -p out
 	$(BENCH_DIR)/sidebyside -o $(BENCH_RESULTS) --images out/sidebyside
+	sh bench/speed_table.sh --update README.md docs/irisrender.md
 
 bench-sweep: $(BENCH_DIR)/sweep
 	$(BENCH_DIR)/sweep -o $(BENCH_RESULTS)

@@ -22,3 +22,5 @@ check "the README has the generated table" \
     grep -q '^<!-- speed:table ' README.md
 check "docs/irisrender.md has the generated sentence" \
     grep -q '^<!-- speed:scene ' docs/irisrender.md
+check "the README has the generated two-core sentence" \
+    grep -q '^<!-- speed:twocores ' README.md
