@@ -3,7 +3,7 @@
  * band_draw.c - the drawing side of parallel rasterization: a recorded
  * batch drawn one band at a time through the raster stage's tile window
  * (raster.h), on whichever thread the pool (band_pool.c) gives the band;
- * emptying and freeing batches; and the clear, the one command drawn
+ * emptying batches; and the clear, the one command drawn
  * here rather than by the raster stage.  bands.c records what is drawn.
  */
 #include "bands.h"
@@ -26,15 +26,6 @@ void igl_batch_clear(struct igl_batch *b)
         b->bands[i].n = 0;
     b->nbands = 0;
     b->width = b->height = 0;
-}
-
-void igl_batch_free(struct igl_batch *b)
-{
-    free(b->arena);
-    for (size_t i = 0; i < b->bands_cap; i++)
-        free(b->bands[i].cmd);
-    free(b->bands);
-    memset(b, 0, sizeof *b);
 }
 
 /* ---- clears ----------------------------------------------------------- */

@@ -209,9 +209,8 @@ static struct igl_batch *recording(struct igl_context *c,
 /* When recording failed (memory): everything recorded is drawn, then
  * the caller draws this primitive at once. */
 static void record_failed(struct igl_context *c, struct igl_batch *b,
-                          size_t used, size_t ncmds_state)
+                          size_t used)
 {
-    (void)ncmds_state;
     b->used = used;
     b->last_state = 0;
     b->last_job_state = 0;
@@ -275,7 +274,7 @@ void igl_bands_polygon(struct igl_context *c,
     after_record(c, c->work.bands);
     return;
 failed:
-    record_failed(c, b, used, 0);
+    record_failed(c, b, used);
     igl_raster_fill_polygon(t, m, p);
 }
 
@@ -327,7 +326,7 @@ void igl_bands_line(struct igl_context *c, const struct igl_raster_target *t,
     after_record(c, c->work.bands);
     return;
 failed:
-    record_failed(c, b, used, 0);
+    record_failed(c, b, used);
     igl_raster_line(t, m, p0, z0, c0, p1, z1, c1, width);
 }
 
@@ -360,7 +359,7 @@ void igl_bands_point(struct igl_context *c, const struct igl_raster_target *t,
     after_record(c, c->work.bands);
     return;
 failed:
-    record_failed(c, b, used, 0);
+    record_failed(c, b, used);
     igl_raster_point(t, m, p, z, col);
 }
 
@@ -393,7 +392,7 @@ void igl_bands_fill(struct igl_context *c, const struct igl_raster_target *t,
     after_record(c, c->work.bands);
     return;
 failed:
-    record_failed(c, b, used, 0);
+    record_failed(c, b, used);
     igl_band_fill_rect(t, &t->clip, f);
 }
 
@@ -462,6 +461,6 @@ int igl_bands_defer_polygon(struct igl_context *c,
     after_record(c, c->work.bands);
     return 1;
 failed:
-    record_failed(c, b, used, 0);
+    record_failed(c, b, used);
     return 0;
 }

@@ -180,6 +180,5 @@ int igl_batch_small(const struct igl_batch *b);
 void igl_batch_draw_band(const struct igl_batch *b, size_t band,
                          struct igl_raster_work *work);
 void igl_batch_clear(struct igl_batch *b);
-void igl_batch_free(struct igl_batch *b);
 
 #endif

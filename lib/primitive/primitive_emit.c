@@ -191,7 +191,7 @@ static int defer_polygon(struct igl_context *c, struct igl_window *w,
     size_t pattern_bytes = 0;
     double box[4];
     if (n > SETUP_MOST_VERTICES || !sink->defer_target ||
-        !igl_bands_defer_open(c))
+        !igl_bands_defer_open(c) || !sink->defer_target(c, w, &t))
         return 0;
     memset(&s, 0, offsetof(struct setup_state, pattern));
     igl_fragment_mode(c, w, &s.mode, 1, inclusive);
@@ -205,8 +205,6 @@ static int defer_polygon(struct igl_context *c, struct igl_window *w,
         s.mode.pattern = NULL;
     }
     memset(s.mode.flat_color, 0, sizeof s.mode.flat_color);
-    if (!sink->defer_target(c, w, &t))
-        return 0;
     igl_viewport_map(st, &s.map);
     box[0] = box[2] = HUGE_VAL;
     box[1] = box[3] = -HUGE_VAL;
