@@ -3,7 +3,8 @@
  * test_band_jobs.c - the bands' set-up jobs (bands.h) through their door
  * alone: a job's function runs once for each band its box reaches, in
  * drawing order with the commands recorded around it, on the state and
- * job as they were when recorded; a job whose box misses the window
+ * job as they were when recorded, a state named once taken by its name
+ * (not compared again); a job whose box misses the window
  * runs nowhere; with one thread nothing is recorded and the caller is
  * told to draw the polygon its own way.
  */
@@ -74,11 +75,12 @@ static int record(atomic_int *runs, uint32_t rgba, int x0, int y0, int x1,
     struct rect_state s = { runs, rgba };
     struct rect_job j = { x0, y0, x1, y1 };
     double box[4] = { x0, x1 + 1.0, y0, y1 + 1.0 };
+    unsigned long name = 0;     /* new bytes each time */
     int kept;
     if (!igl_frame_target(c, c->cur, &t))
         return -1;
-    kept = igl_bands_defer_polygon(c, &t, box, rect_setup, &s, sizeof s, &j,
-                                   sizeof j);
+    kept = igl_bands_defer_polygon(c, &t, box, rect_setup, &s, sizeof s,
+                                   &name, &j, sizeof j);
     s.rgba = 0xffffffffu;
     j.x0 = j.y0 = 0;
     j.x1 = W - 1;
@@ -154,6 +156,62 @@ static void jobs_run_once_a_band_in_order(void)
     free(px);
 }
 
+/* Records the job for x0..x1, y0..y1 with state s named *name. */
+static int record_named(struct rect_state *s, unsigned long *name, int x0,
+                        int y0, int x1, int y1)
+{
+    struct igl_context *c = igl_context();
+    struct igl_raster_target t;
+    struct rect_job j = { x0, y0, x1, y1 };
+    double box[4] = { x0, x1 + 1.0, y0, y1 + 1.0 };
+    if (!igl_frame_target(c, c->cur, &t))
+        return -1;
+    return igl_bands_defer_polygon(c, &t, box, rect_setup, s, sizeof *s,
+                                   name, &j, sizeof j);
+}
+
+/* The contract of a state's name: bytes not named yet are named; while
+ * the name stays, the bands take the state they named under it without
+ * looking at the caller's bytes; a name zeroed makes them look again. */
+static void named_state_taken_uncompared(void)
+{
+    atomic_int runs;
+    long gid;
+    unsigned long name = 0, first;
+    struct rect_state s;
+    atomic_init(&runs, 0);
+    s.runs = &runs;
+    irisgl_set_threads(2);
+    gid = fx_window(W, H, 0);
+    cpack(0xff000000);
+    clear();
+    s.rgba = 0xff0000ffu;
+    CHECK(record_named(&s, &name, 0, 0, 9, 9) == 1 && name != 0,
+          "the first job's state was not named (%lu)", name);
+    first = name;
+    /* changed without zeroing the name: the named state (red) is drawn */
+    s.rgba = 0xff00ff00u;
+    CHECK(record_named(&s, &name, 20, 0, 29, 9) == 1 && name == first,
+          "the name changed from %lu to %lu", first, name);
+    /* zeroed: the bytes are compared, found new, and named anew */
+    name = 0;
+    CHECK(record_named(&s, &name, 40, 0, 49, 9) == 1 && name != 0 &&
+              name != first,
+          "new bytes were not named anew (%lu after %lu)", name, first);
+    /* zeroed again with the same bytes: found equal to the last, the name
+     * is new but the state is the green one */
+    name = 0;
+    CHECK(record_named(&s, &name, 40, 20, 49, 29) == 1 && name != 0,
+          "equal bytes were not named");
+    CHECK(fx_pixel(5, 5) == 0xff0000ffu && fx_pixel(25, 5) == 0xff0000ffu,
+          "a named state was not taken as named: %08x %08x", fx_pixel(5, 5),
+          fx_pixel(25, 5));
+    CHECK(fx_pixel(45, 5) == 0xff00ff00u && fx_pixel(45, 25) == 0xff00ff00u,
+          "a zeroed name did not make the new bytes count: %08x %08x",
+          fx_pixel(45, 5), fx_pixel(45, 25));
+    winclose(gid);
+}
+
 static void one_thread_takes_no_jobs(void)
 {
     atomic_int runs;
@@ -178,6 +236,7 @@ int main(void)
 {
     setenv("IRISGL_QUIET", "1", 1);
     TEST_RUN(jobs_run_once_a_band_in_order);
+    TEST_RUN(named_state_taken_uncompared);
     TEST_RUN(one_thread_takes_no_jobs);
     return test_finish();
 }

@@ -8,7 +8,8 @@
  * every primitive kind and mode drawn bit-identically at 1, 2 and 3
  * threads, the set-up left to the threads included (lighting two-sided,
  * culling, viewports, depth ranges and patterns changing between
- * polygons).
+ * polygons, all at once or one at a time, so that the set-up state a
+ * window keeps must follow each change alone).
  */
 #include "harness.h"
 #include "irisgl.h"
@@ -417,6 +418,31 @@ static void random_scenes_same_at_1_2_3_threads(void)
 
 /* ---- the set-up left to the threads, polygon by polygon -------------- */
 
+/* The start of a grid scene: lighting defined, the window cleared to
+ * 0xff102030 and its z buffer on, coordinates in pixels. */
+static void grid_begin(int w, int h)
+{
+    define_lighting();
+    cpack(0xff102030);
+    clear();
+    zbuffer(TRUE);
+    zclear();
+    mmode(MVIEWING);
+    ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
+}
+
+/* Its end: what the grid scenes change back to the defaults. */
+static void grid_end(int w, int h)
+{
+    setpattern(0);
+    backface(FALSE);
+    frontface(FALSE);
+    viewport(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
+    lsetdepth(getgdesc(GD_ZMIN), getgdesc(GD_ZMAX));
+    zbuffer(FALSE);
+    mmode(MSINGLE);
+}
+
 /* One polygon in each cell of a grid, none overlapping another, each
  * after a change of what its set-up reads: the pattern's rows, the
  * culling, the viewport (moved by a pixel at most), the depth range,
@@ -428,13 +454,7 @@ static void setup_grid(uint64_t seed, int w, int h)
     fx_rng r;
     unsigned short pat[16];
     fx_seed(&r, seed);
-    define_lighting();
-    cpack(0xff102030);
-    clear();
-    zbuffer(TRUE);
-    zclear();
-    mmode(MVIEWING);
-    ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
+    grid_begin(w, h);
     for (int cy = 0; cy + CELL <= h; cy += CELL)
         for (int cx = 0; cx + CELL <= w; cx += CELL) {
             double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
@@ -474,16 +494,15 @@ static void setup_grid(uint64_t seed, int w, int h)
                 endpolygon();
             }
         }
-    setpattern(0);
-    backface(FALSE);
-    frontface(FALSE);
-    viewport(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
-    lsetdepth(getgdesc(GD_ZMIN), getgdesc(GD_ZMAX));
-    zbuffer(FALSE);
-    mmode(MSINGLE);
+    grid_end(w, h);
 }
 
-static void setup_on_threads_same_as_one(void)
+/* Draws scene(seed, w, h) at one thread and at two and compares every
+ * pixel and depth; one thread must draw more than min_drawn pixels off
+ * the background. */
+static void same_at_one_and_two(void (*scene)(uint64_t, int, int),
+                                uint64_t seed, unsigned background,
+                                long min_drawn)
 {
     const int w = 320, h = 240;
     size_t np = (size_t)w * (size_t)h;
@@ -493,16 +512,14 @@ static void setup_on_threads_same_as_one(void)
         long gid;
         irisgl_set_threads(n);
         gid = fx_window(w, h, 0);
-        setup_grid(0xce11, w, h);
+        scene(seed, w, h);
         if (n == 1) {
             long drawn = 0;
             px1 = fx_copy_pixels();
             z1 = fx_copy_z();
             for (size_t i = 0; px1 && i < np; i++)
-                drawn += px1[i] != 0xff102030u;
-            /* 192 cells, most holding a polygon of 50 to 150 pixels
-             * (some culled, some stippled) */
-            CHECK(drawn > 192 * 25, "only %ld pixels drawn", drawn);
+                drawn += px1[i] != background;
+            CHECK(drawn > min_drawn, "only %ld pixels drawn", drawn);
         } else if (px1 && z1) {
             long diff = 0;
             for (size_t i = 0; i < np; i++)
@@ -516,6 +533,112 @@ static void setup_on_threads_same_as_one(void)
     irisgl_set_threads(3);
 }
 
+static void setup_on_threads_same_as_one(void)
+{
+    /* 192 cells, most holding a polygon of 50 to 150 pixels (some
+     * culled, some stippled) */
+    same_at_one_and_two(setup_grid, 0xce11, 0xff102030u, 192 * 25);
+}
+
+/* Like setup_grid, but each cell changes one thing or nothing, so the
+ * set-up state a window keeps (primitive/setup.h) is reused across
+ * cells and must follow each change alone: the culling, the viewport,
+ * the depth range, two-sided lighting, old-style coverage, the shading
+ * (a new raster mode) and the pattern's rows. */
+static void setup_single_changes(uint64_t seed, int w, int h)
+{
+    enum { CELL = 16 };
+    float one_sided[] = { AMBIENT, 0.3f, 0.1f, 0.1f, LMNULL };
+    unsigned short pat[16];
+    int back = 0, front = 0, inclusive = 0, twoside = 1, gouraud = 1;
+    long znear = getgdesc(GD_ZMIN), zfar = getgdesc(GD_ZMAX);
+    fx_rng r;
+    fx_seed(&r, seed);
+    grid_begin(w, h);
+    lmdef(DEFLMODEL, 3, 0, one_sided);
+    for (int i = 0; i < 16; i++)
+        pat[i] = (unsigned short)fx_next(&r);
+    defpattern(1, 16, pat);
+    lmbind(MATERIAL, 1);
+    lmbind(BACKMATERIAL, 2);
+    lmbind(LIGHT0, 1);
+    lmbind(LMODEL, 1);
+    for (int cy = 0; cy + CELL <= h; cy += CELL)
+        for (int cx = 0; cx + CELL <= w; cx += CELL) {
+            double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
+            switch (fx_below(&r, 10)) {
+            case 1: backface((Boolean)(back = !back)); break;
+            case 2: frontface((Boolean)(front = !front)); break;
+            case 3:
+                viewport((Screencoord)fx_below(&r, 2),
+                         (Screencoord)(w - 1 + (int)fx_below(&r, 2)),
+                         (Screencoord)fx_below(&r, 2),
+                         (Screencoord)(h - 1 + (int)fx_below(&r, 2)));
+                break;
+            case 4:             /* the near or the far end alone */
+                if (fx_below(&r, 2))
+                    znear = getgdesc(GD_ZMIN) + (long)fx_below(&r, 0x100000);
+                else
+                    zfar = getgdesc(GD_ZMAX) - (long)fx_below(&r, 0x100000);
+                lsetdepth(znear, zfar);
+                break;
+            case 5: lmbind(LMODEL, (twoside = !twoside) ? 1 : 3); break;
+            case 6: glcompat(GLC_OLDPOLYGON, inclusive = !inclusive); break;
+            case 7: shademodel((gouraud = !gouraud) ? GOURAUD : FLAT); break;
+            case 8:
+                for (int i = 0; i < 16; i++)
+                    pat[i] = (unsigned short)fx_next(&r);
+                defpattern(1, 16, pat);
+                break;
+            case 9: setpattern(fx_below(&r, 2)); break;
+            default: break;
+            }
+            if (fx_below(&r, 4) == 0) {
+                /* on pixel centres, where inclusive edges add pixels */
+                int x0 = (int)mx - 1 - (int)fx_below(&r, 5);
+                int x1 = (int)mx + 1 + (int)fx_below(&r, 5);
+                int y0 = (int)my - 1 - (int)fx_below(&r, 5);
+                int y1 = (int)my + 1 + (int)fx_below(&r, 5);
+                cpack(0xff000000u | (unsigned long)fx_below(&r, 0x1000000));
+                pmvi(x0, y0, 0);
+                pdri(x1, y0, 0);
+                pdri(x1, y1, 0);
+                pdri(x0, y1, 0);
+                pclos();
+            } else {
+                /* lit, of either winding, a normal a vertex */
+                int n = 3 + (int)fx_below(&r, 3);
+                double turn = fx_below(&r, 2) ? 1 : -1;
+                int on_centres = (int)fx_below(&r, 2);
+                bgnpolygon();
+                for (int i = 0; i < n; i++) {
+                    double a = turn * 6.283185307179586 * (i + rnd(&r, 0, 0.5)) / n;
+                    float nv[3] = { rnd(&r, -1, 1), rnd(&r, -1, 1), rnd(&r, 0.2, 1) };
+                    float v[3] = { (float)(mx + 6 * cos(a)),
+                                   (float)(my + 6 * sin(a)), rnd(&r, -1, 1) };
+                    if (on_centres) {
+                        v[0] = floorf(v[0] + 0.5f);
+                        v[1] = floorf(v[1] + 0.5f);
+                    }
+                    n3f(nv);
+                    v3f(v);
+                }
+                endpolygon();
+            }
+        }
+    lmbind(LMODEL, 0);
+    lmbind(MATERIAL, 0);
+    shademodel(GOURAUD);
+    glcompat(GLC_OLDPOLYGON, 1);
+    grid_end(w, h);
+}
+
+static void setup_follows_single_changes(void)
+{
+    /* 300 cells of polygons of some 60 pixels, some culled */
+    same_at_one_and_two(setup_single_changes, 0x51a6, 0xff102030u, 300 * 20);
+}
+
 int main(void)
 {
     setenv("IRISGL_THREADS", "3", 1);
@@ -527,5 +650,6 @@ int main(void)
     TEST_RUN(fork_child_draws);
     TEST_RUN(random_scenes_same_at_1_2_3_threads);
     TEST_RUN(setup_on_threads_same_as_one);
+    TEST_RUN(setup_follows_single_changes);
     return test_finish();
 }

@@ -21,6 +21,7 @@ void igl_batch_clear(struct igl_batch *b)
     b->ncmds = 0;
     b->last_state = 0;
     b->last_job_state = 0;
+    b->last_target_state = 0;
     b->work = 0.0;
     for (size_t i = 0; i < b->nbands; i++)
         b->bands[i].n = 0;

@@ -37,6 +37,10 @@
  * rows, are drawn whole (see their callers). */
 #define MANY_VERTICES 64
 #define LONG_LINE_ROWS (3.0 * BAND_ROWS)
+/* How far ahead of its writes the recording asks for the arena's lines
+ * and a band list's (prefetch_write, bands_int.h): some four polygons. */
+#define ARENA_AHEAD ((size_t)8 * CACHE_LINE)
+#define LIST_AHEAD ((size_t)4 * CACHE_LINE / sizeof(struct igl_cmd))
 
 
 /* Room for size bytes in the arena: the offset, or 0 when memory runs
@@ -52,6 +56,11 @@ static size_t arena_take(struct igl_batch *b, size_t size)
     if (!a)
         return 0;
     b->arena = a;
+    /* each line from the old end's to the new end's, ARENA_AHEAD on */
+    for (size_t line = (b->used + ARENA_AHEAD) & ~(size_t)(CACHE_LINE - 1);
+         line < at + size + ARENA_AHEAD && line < b->arena_cap;
+         line += CACHE_LINE)
+        prefetch_write(a + line);
     b->used = at + size;
     return at;
 }
@@ -164,8 +173,12 @@ static int add_cmd(struct igl_batch *b, int kind, size_t state, size_t data,
             return -1;
         bd->cmd = list;
     }
-    for (size_t i = b0; i <= b1; i++)
-        b->bands[i].cmd[b->bands[i].n++] = cm;
+    for (size_t i = b0; i <= b1; i++) {
+        struct igl_band *bd = &b->bands[i];
+        if (bd->n + LIST_AHEAD < bd->cap)
+            prefetch_write(&bd->cmd[bd->n + LIST_AHEAD]);
+        bd->cmd[bd->n++] = cm;
+    }
     b->ncmds++;
     b->work += work;
     return 0;
@@ -214,6 +227,7 @@ static void record_failed(struct igl_context *c, struct igl_batch *b,
     b->used = used;
     b->last_state = 0;
     b->last_job_state = 0;
+    b->last_target_state = 0;
     leave(c);
     igl_bands_sync(c);
 }
@@ -405,17 +419,25 @@ int igl_bands_defer_open(struct igl_context *c)
     return tl && tl->threads > 1 && !tl->inside;
 }
 
-/* The batch's job state for fn and state: the last one when the same. */
-static size_t job_state_for(struct igl_batch *b, igl_band_setup_fn *fn,
-                            const void *state, size_t bytes)
+/* The batch's job state for fn and state (named *name): the last one
+ * when the same. */
+static size_t job_state_for(struct igl_bands *tl, struct igl_batch *b,
+                            igl_band_setup_fn *fn, const void *state,
+                            size_t bytes, unsigned long *name)
 {
     struct job_state *js;
     size_t at;
     if (b->last_job_state) {
         js = (struct job_state *)(b->arena + b->last_job_state);
-        if (js->fn == fn && js->bytes == bytes &&
-            memcmp((char *)js + JOB_STATE_HEADER, state, bytes) == 0)
+        if (*name && *name == b->last_job_name && js->fn == fn)
             return b->last_job_state;
+        if (js->fn == fn && js->bytes == bytes &&
+            memcmp((char *)js + JOB_STATE_HEADER, state, bytes) == 0) {
+            if (!*name)
+                *name = ++tl->job_names;
+            b->last_job_name = *name;
+            return b->last_job_state;
+        }
     }
     if (!(at = arena_take(b, JOB_STATE_HEADER + bytes)))
         return 0;
@@ -423,7 +445,10 @@ static size_t job_state_for(struct igl_batch *b, igl_band_setup_fn *fn,
     js->fn = fn;
     js->bytes = bytes;
     memcpy((char *)js + JOB_STATE_HEADER, state, bytes);
+    if (!*name)
+        *name = ++tl->job_names;
     b->last_job_state = at;
+    b->last_job_name = *name;
     return at;
 }
 
@@ -431,7 +456,8 @@ int igl_bands_defer_polygon(struct igl_context *c,
                             const struct igl_raster_target *t,
                             const double box[4], igl_band_setup_fn *fn,
                             const void *state, size_t state_bytes,
-                            const void *job, size_t job_bytes)
+                            unsigned long *name, const void *job,
+                            size_t job_bytes)
 {
     static const struct igl_raster_mode no_mode;
     struct igl_batch *b;
@@ -447,10 +473,15 @@ int igl_bands_defer_polygon(struct igl_context *c,
         return 1;               /* it reaches none of the clip's rows */
     }
     used = b->used;
-    /* the jobs' commands share a state of their target alone: the mode
-     * is the job's own */
-    if (!(st = state_for(b, t, &no_mode)) ||
-        !(js = job_state_for(b, fn, state, state_bytes)) ||
+    /* the jobs' commands share a state of their target alone (the mode
+     * is the job's own), so only the target need be compared */
+    st = b->last_target_state;
+    if (!st || memcmp(&((struct cmd_state *)(b->arena + st))->t, t,
+                      sizeof *t) != 0)
+        b->last_target_state = st = state_for(b, t, &no_mode);
+    if (!st ||
+        !(js = job_state_for(c->work.bands, b, fn, state, state_bytes,
+                             name)) ||
         !(data = arena_take(b, JOB_HEADER + job_bytes)))
         goto failed;
     ((struct job_data *)(b->arena + data))->state = js;

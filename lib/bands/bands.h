@@ -79,12 +79,17 @@ int igl_bands_defer_open(struct igl_context *c);
 /* Records a job drawing into t whose polygon lies inside the window
  * pixels box (x0, x1, y0, y1; within a pixel of its snapped vertices):
  * 1, or 0 when it cannot (no threads, memory), and the caller then takes
- * the polygon its own way. */
+ * the polygon its own way.  *name is where the caller keeps the name the
+ * bands give state's bytes: 0 for bytes not named yet (the bands then
+ * compare them with the last job's and name them), and while it stays,
+ * the bands take the bytes for the ones they named, uncompared.  So the
+ * caller zeroes it whenever it changes the bytes. */
 int igl_bands_defer_polygon(struct igl_context *c,
                             const struct igl_raster_target *t,
                             const double box[4], igl_band_setup_fn *fn,
                             const void *state, size_t state_bytes,
-                            const void *job, size_t job_bytes);
+                            unsigned long *name, const void *job,
+                            size_t job_bytes);
 
 /* From a set-up function: its polygon, drawn with mode m. */
 void igl_band_out_polygon(struct igl_band_out *out,

@@ -120,6 +120,25 @@ struct igl_band {
  * one. */
 #define CACHE_LINE 64
 
+/* Asks for line p in this core's cache, ready to be written, and goes on
+ * (a hint: it never faults).  The program's thread writes a batch's
+ * arena and lists again two batches after a drawing thread read them, so
+ * their lines sit shared in that thread's core.  A store to such a line
+ * waits for the other core to give it up, a round trip (385-500 ns on
+ * the 2-core machine of docs/design.md) during which the stores behind it
+ * wait too: asked for ahead, the round trips overlap.  PREFETCHW is
+ * written out because compilers emit it for __builtin_prefetch(p, 1)
+ * only when told the CPU has it; x86-64 processors without it run it as
+ * a no-op. */
+static inline void prefetch_write(const void *p)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __asm__ volatile("prefetchw %0" : : "m"(*(const char *)p));
+#else
+    __builtin_prefetch(p, 1);
+#endif
+}
+
 struct igl_batch {
     _Alignas(CACHE_LINE) char *arena;
     size_t used, arena_cap;
@@ -129,6 +148,8 @@ struct igl_batch {
     int width, height;          /* the largest framebuffer drawn into */
     size_t last_state;          /* arena offset, for reuse */
     size_t last_job_state;      /* the same for set-up jobs */
+    size_t last_target_state;   /* and for their commands (no mode) */
+    unsigned long last_job_name; /* what its bytes are called */
     double work;                /* estimated pixels touched */
 };
 
@@ -138,6 +159,7 @@ struct igl_bands {
     struct igl_batch batch[2];
     /* the program's thread's */
     _Alignas(CACHE_LINE) struct igl_batch *rec; /* the one being recorded */
+    unsigned long job_names;    /* the last name given a job state */
     /* The program's thread is recording or syncing (its signal handlers
      * may run meanwhile; the workers take no signals). */
     volatile sig_atomic_t inside;

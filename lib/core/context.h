@@ -29,6 +29,7 @@
 #include "output.h"
 #include "raster.h"
 #include "route.h"
+#include "setup.h"
 #include "warn.h"
 #include "window.h"
 
@@ -176,7 +177,11 @@ struct igl_state {
         int valid;
         unsigned long tables;           /* c->fragment.generation then */
         struct igl_raster_mode mode;    /* as for a polygon, exclusive */
+        unsigned long builds;           /* how often it was built */
     } mode_cache;
+    /* The polygon set-up state the drawing threads read, built from the
+     * raster mode above and a few fields (primitive/setup.h). */
+    struct igl_setup_cache setup_cache;
     /* ---- end of the raster mode chosen once ---- */
 };
 

@@ -72,16 +72,30 @@ static void build_mode(const struct igl_context *c,
  * setters mark its cache stale (igl_state_mode_changed), the tables and
  * multimap bump c->fragment.generation.  The copy is the same bits a
  * fresh build gives, so nothing drawn changes. */
-void igl_fragment_mode(const struct igl_context *c, struct igl_window *w,
-                       struct igl_raster_mode *m, int polygon, int inclusive)
+/* The window's raster mode, built if one of its fields changed. */
+static const struct igl_mode_cache *mode_cache(const struct igl_context *c,
+                                               struct igl_window *w)
 {
     struct igl_mode_cache *mc = &w->st.mode_cache;
     if (!mc->valid || mc->tables != c->fragment.generation) {
         build_mode(c, w, &mc->mode);
         mc->tables = c->fragment.generation;
         mc->valid = 1;
+        mc->builds++;
     }
-    *m = mc->mode;
+    return mc;
+}
+
+unsigned long igl_fragment_mode_builds(const struct igl_context *c,
+                                       struct igl_window *w)
+{
+    return mode_cache(c, w)->builds;
+}
+
+void igl_fragment_mode(const struct igl_context *c, struct igl_window *w,
+                       struct igl_raster_mode *m, int polygon, int inclusive)
+{
+    *m = mode_cache(c, w)->mode;
     memcpy(m->flat_color, w->st.color, sizeof m->flat_color);
     m->inclusive = inclusive;
     if (!polygon) {

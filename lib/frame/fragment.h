@@ -20,6 +20,13 @@
 void igl_fragment_mode(const struct igl_context *c, struct igl_window *w,
                        struct igl_raster_mode *m, int polygon, int inclusive);
 
+/* How many times the window's raster mode has been built: the same
+ * number means the same mode, so what is built from it (the polygon
+ * set-up state, primitive/setup.h) need not be built again.  Builds the
+ * mode first if it is stale. */
+unsigned long igl_fragment_mode_builds(const struct igl_context *c,
+                                       struct igl_window *w);
+
 /* ops (see ops.def) */
 void igl_fragment_writemask(struct igl_context *c, long mask, long call);
 void igl_fragment_rgbwritemask(struct igl_context *c, long r, long g, long b);

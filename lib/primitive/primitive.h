@@ -9,12 +9,8 @@
 
 #include "context.h"
 
-/* The viewport as the window mapping uses it: NDC -1..1 covers the
- * pixel edges left .. right+1; z maps to lsetdepth's near .. far. */
-struct igl_window_map {
-    double cx, hx, cy, hy;      /* viewport centre and half size, pixels */
-    double zn, zspan;           /* lsetdepth near, far - near */
-};
+/* The viewport as the window mapping uses it (struct igl_window_map,
+ * setup.h). */
 void igl_viewport_map(const struct igl_state *st, struct igl_window_map *m);
 
 /* Clip-space point p (w > 0) to window x, y (pixels) and z (z-buffer

@@ -112,20 +112,6 @@ static int window_polygon(const struct igl_window_map *map, int backface,
 /* The most vertices a polygon left to the threads may have: its arrays
  * are on the stack there. */
 #define SETUP_MOST_VERTICES 32
-/* The longest polygon stipple (defpattern(3G): 64 rows of 4 shorts). */
-#define SETUP_PATTERN_SHORTS (64 * 4)
-
-/* What the set-up reads besides the polygon, copied with each run of
- * polygons that share it: the viewport mapping, the culling, two-sided
- * lighting and the polygon mode (flat colour zero, its pattern's rows in
- * pattern, pattern_shorts of them, the pointer NULL). */
-struct setup_state {
-    struct igl_window_map map;
-    int backface, frontface, twoside;
-    int pattern_shorts;
-    struct igl_raster_mode mode;
-    unsigned short pattern[SETUP_PATTERN_SHORTS];
-};
 
 /* One polygon: n vertices, each its clip-space position and front
  * colour, then its back colour when two-sided lighting is on (vertex
@@ -146,7 +132,7 @@ static size_t setup_vertex_floats(int twoside)
 static void setup_on_thread(const void *state, const void *job,
                             struct igl_band_out *out)
 {
-    const struct setup_state *s = state;
+    const struct igl_setup_state *s = state;
     const struct setup_job *j = job;
     size_t stride = setup_vertex_floats(s->twoside);
     const float *flat = j->v + (size_t)j->flat * stride;
@@ -175,50 +161,89 @@ static void setup_on_thread(const void *state, const void *job,
 /* Leaves polygon v[0..n-1] (inside the view volume, no user clip planes,
  * no depth cue) to the drawing threads when the sink lets it: 1, or 0
  * when it must go the usual way. */
+/* The window's set-up state for a polygon (inclusive edges or not, two
+ * sided or not), rebuilt only when a field it comes from changed: NULL
+ * when its pattern is too long to copy. */
+static const struct igl_setup_cache *setup_state(struct igl_context *c,
+                                                 struct igl_window *w,
+                                                 int twoside, int inclusive)
+{
+    const struct igl_state *st = &w->st;
+    struct igl_setup_cache *sc = &w->st.setup_cache;
+    struct igl_setup_state *s = &sc->state;
+    unsigned long builds = igl_fragment_mode_builds(c, w);
+    size_t pattern_bytes = 0;
+    if (sc->valid && sc->mode_builds == builds &&
+        sc->inclusive == inclusive && sc->twoside == twoside &&
+        sc->backface == st->backface && sc->frontface == st->frontface &&
+        sc->znear == st->znear && sc->zfar == st->zfar &&
+        memcmp(&sc->viewport, &st->viewport, sizeof sc->viewport) == 0)
+        return sc->bytes ? sc : NULL;
+    memset(sc, 0, offsetof(struct igl_setup_cache, state) +
+                  offsetof(struct igl_setup_state, pattern));
+    sc->valid = 1;
+    sc->mode_builds = builds;
+    sc->inclusive = inclusive;
+    sc->twoside = twoside;
+    sc->backface = st->backface;
+    sc->frontface = st->frontface;
+    sc->znear = st->znear;
+    sc->zfar = st->zfar;
+    sc->viewport = st->viewport;
+    igl_fragment_mode(c, w, &s->mode, 1, inclusive);
+    if (s->mode.pattern) {
+        pattern_bytes = (size_t)s->mode.pattern_size *
+                        (size_t)(s->mode.pattern_size / 16) *
+                        sizeof *s->pattern;
+        if (pattern_bytes > sizeof s->pattern)
+            return NULL;        /* bytes 0: asked again, NULL again */
+        memcpy(s->pattern, s->mode.pattern, pattern_bytes);
+        s->pattern_shorts = (int)(pattern_bytes / sizeof *s->pattern);
+        s->mode.pattern = NULL;
+    }
+    memset(s->mode.flat_color, 0, sizeof s->mode.flat_color);
+    igl_viewport_map(st, &s->map);
+    s->backface = st->backface != 0;
+    s->frontface = st->frontface != 0;
+    s->twoside = twoside;
+    sc->bytes = offsetof(struct igl_setup_state, pattern) + pattern_bytes;
+    return sc;
+}
+
+/* Leaves polygon v[0..n-1] (inside the view volume, no user clip planes,
+ * no depth cue) to the drawing threads when the sink lets it: 1, or 0
+ * when it must go the usual way. */
 static int defer_polygon(struct igl_context *c, struct igl_window *w,
                          const struct igl_sink *sink,
                          const struct igl_vertex *v, long n, long flat,
                          int twoside, int inclusive)
 {
-    const struct igl_state *st = &w->st;
     struct igl_raster_target t;
-    struct setup_state s;
+    struct igl_setup_cache *sc;
     union {                     /* a job with room for its vertices */
         struct setup_job j;
         float room[2 + SETUP_MOST_VERTICES * 12];
     } job;
     size_t stride = setup_vertex_floats(twoside);
-    size_t pattern_bytes = 0;
     double box[4];
     if (n > SETUP_MOST_VERTICES || !sink->defer_target ||
-        !igl_bands_defer_open(c) || !sink->defer_target(c, w, &t))
+        !igl_bands_defer_open(c) || !sink->defer_target(c, w, &t) ||
+        !setup_state(c, w, twoside, inclusive))
         return 0;
-    memset(&s, 0, offsetof(struct setup_state, pattern));
-    igl_fragment_mode(c, w, &s.mode, 1, inclusive);
-    if (s.mode.pattern) {
-        pattern_bytes = (size_t)s.mode.pattern_size *
-                        (size_t)(s.mode.pattern_size / 16) * sizeof *s.pattern;
-        if (pattern_bytes > sizeof s.pattern)
-            return 0;
-        memcpy(s.pattern, s.mode.pattern, pattern_bytes);
-        s.pattern_shorts = (int)(pattern_bytes / sizeof *s.pattern);
-        s.mode.pattern = NULL;
-    }
-    memset(s.mode.flat_color, 0, sizeof s.mode.flat_color);
-    igl_viewport_map(st, &s.map);
+    sc = &w->st.setup_cache;
     box[0] = box[2] = HUGE_VAL;
     box[1] = box[3] = -HUGE_VAL;
+    /* The vertices are inside the view volume, so no coordinate is NaN
+     * and plain comparisons do what fmin and fmax (calls into libm)
+     * would. */
     for (long i = 0; i < n; i++) {
         double win[3];
-        igl_window_map_point(&s.map, v[i].clip, win);
-        box[0] = fmin(box[0], win[0]);
-        box[1] = fmax(box[1], win[0]);
-        box[2] = fmin(box[2], win[1]);
-        box[3] = fmax(box[3], win[1]);
+        igl_window_map_point(&sc->state.map, v[i].clip, win);
+        box[0] = win[0] < box[0] ? win[0] : box[0];
+        box[1] = win[0] > box[1] ? win[0] : box[1];
+        box[2] = win[1] < box[2] ? win[1] : box[2];
+        box[3] = win[1] > box[3] ? win[1] : box[3];
     }
-    s.backface = st->backface != 0;
-    s.frontface = st->frontface != 0;
-    s.twoside = twoside;
     job.j.n = (int)n;
     job.j.flat = (int)flat;
     for (long i = 0; i < n; i++) {
@@ -228,9 +253,8 @@ static int defer_polygon(struct igl_context *c, struct igl_window *w,
         if (twoside)
             memcpy(jv + 8, v[i].back, sizeof v[i].back);
     }
-    return igl_bands_defer_polygon(c, &t, box, setup_on_thread, &s,
-                                   offsetof(struct setup_state, pattern) +
-                                   pattern_bytes, &job,
+    return igl_bands_defer_polygon(c, &t, box, setup_on_thread, &sc->state,
+                                   sc->bytes, &sc->name, &job,
                                    offsetof(struct setup_job, v) +
                                    (size_t)n * stride * sizeof *job.j.v);
 }
