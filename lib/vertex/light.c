@@ -489,6 +489,7 @@ static void build_setup(struct igl_context *c, struct igl_state *st,
     }
     for (int k = 0; k < 3; k++)
         s->base[k] = mat->emission[k] + lm->ambient[k] * mat->ambient[k];
+    s->base[3] = 0.0f;
     s->shininess = mat->shininess;
     s->alpha = mat->alpha;
     s->localviewer = lm->localviewer;
@@ -610,31 +611,37 @@ static void add_term(const struct igl_light_setup *s,
     }
 }
 
+/* Four channels at once (GCC's and clang's vector types, which the
+ * library's compilers have): each channel's sum is the one the scalar
+ * sums gave, product by product in the same order, so the same bits;
+ * channel 3 carries zeros.  The general term (add_term) stays scalar: its
+ * products by the local factor are few next to its square roots. */
+typedef float rgb4 __attribute__((vector_size(16)));
+
+static rgb4 rgb4_at(const float p[4])
+{
+    rgb4 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
 /* The same for an infinite light seen by the infinite viewer: the
  * factor f of add_term is 1 there, and 1 * x is exactly x, so leaving
  * the products out gives the same bits. */
 static void add_infinite_term(const struct igl_light_setup *s,
                               const struct igl_light_term *t,
-                              const float n[3], float c[3])
+                              const float n[3], rgb4 *c)
 {
     float ndl = dot3(n, t->direction), ndh;
-    c[0] += t->ambient[0];
-    c[1] += t->ambient[1];
-    c[2] += t->ambient[2];
+    *c += rgb4_at(t->ambient);
     if (ndl <= 0.0f)
         return;
-    c[0] += t->diffuse[0] * ndl;
-    c[1] += t->diffuse[1] * ndl;
-    c[2] += t->diffuse[2] * ndl;
+    *c += rgb4_at(t->diffuse) * ndl;
     if (s->shininess <= 0.0f)
         return;
     ndh = dot3(n, t->halfway);
-    if (ndh > 0.0f) {
-        float sp = powf(ndh, s->shininess);
-        c[0] += t->specular[0] * sp;
-        c[1] += t->specular[1] * sp;
-        c[2] += t->specular[2] * sp;
-    }
+    if (ndh > 0.0f)
+        *c += rgb4_at(t->specular) * powf(ndh, s->shininess);
 }
 
 /* Each channel of the colour is clamped to 0..1, into out and, when
@@ -663,10 +670,14 @@ static inline void clamped(const float c[3], float alpha, float out[4],
 static void evaluate_infinite(const struct igl_light_setup *s,
                               const float n[3], float out[4], float *also)
 {
-    float c[3] = { s->base[0], s->base[1], s->base[2] };
+    rgb4 c = rgb4_at(s->base);
+    float sum[3];
     for (int i = 0; i < s->nterms; i++)
-        add_infinite_term(s, &s->term[i], n, c);
-    clamped(c, s->alpha, out, also);
+        add_infinite_term(s, &s->term[i], n, &c);
+    sum[0] = c[0];
+    sum[1] = c[1];
+    sum[2] = c[2];
+    clamped(sum, s->alpha, out, also);
 }
 
 static void evaluate_any(const struct igl_light_setup *s, const float eye[3],

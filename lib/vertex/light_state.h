@@ -63,9 +63,11 @@ struct igl_light_term {
     float position[3];          /* eye space (local lights) */
     float direction[3];         /* unit vector towards an infinite light */
     float halfway[3];           /* infinite light, infinite viewer */
-    float ambient[3];           /* Cla * Cma */
-    float diffuse[3];           /* Cl * Cmd */
-    float specular[3];          /* Cl * Cms */
+    /* the three products in channels 0..2 and 0 in channel 3, so that
+     * lighting adds them four channels at a time (light.c) */
+    _Alignas(16) float ambient[4];      /* Cla * Cma */
+    _Alignas(16) float diffuse[4];      /* Cl * Cmd */
+    _Alignas(16) float specular[4];     /* Cl * Cms */
     float spot_direction[3];    /* unit, eye space */
     float spot_cos_cutoff;      /* -1 when the light is no spotlight */
     float spot_exponent;
@@ -73,7 +75,7 @@ struct igl_light_term {
 
 struct igl_light_setup {
     int valid;
-    float base[3];              /* Cme + Csa * Cma */
+    _Alignas(16) float base[4]; /* Cme + Csa * Cma; channel 3 is 0 */
     float shininess;
     float alpha;
     int localviewer;
