@@ -66,6 +66,34 @@ static long box_errors(int w, int h, int x0, int y0, int x1, int y1,
     return bad;
 }
 
+/* Clears limited by scrmask to every width from 1 to 40 pixels and a
+ * few wide ones, rows reaching several bands: each band fills its part
+ * of the rectangle's first row and copies it to the others (band_draw.c),
+ * and exactly the rectangle changes. */
+static void clears_of_every_width(void)
+{
+    const int w = 300, h = 100;
+    long gid, bad = 0;
+    irisgl_set_threads(2);
+    gid = fx_window(w, h, 0);
+    for (int n = 1; n <= 48 && bad == 0; n++) {
+        int width = n <= 40 ? n : 37 * (n - 40) + 3;
+        int x0 = n % 7, y0 = 20 + n % 5, y1 = y0 + 40 + n % 3;
+        scrmask(0, (Screencoord)(w - 1), 0, (Screencoord)(h - 1));
+        cpack(0xff102030);
+        clear();
+        scrmask((Screencoord)x0, (Screencoord)(x0 + width - 1),
+                (Screencoord)y0, (Screencoord)y1);
+        cpack(0xff00ff00u + (unsigned long)n);
+        clear();
+        bad = box_errors(w, h, x0, y0, x0 + width - 1, y1,
+                         0xff00ff00u + (unsigned long)n, 0xff102030);
+        CHECK(bad == 0, "a clear %d wide: %ld pixels wrong", width, bad);
+    }
+    winclose(gid);
+    irisgl_set_threads(3);
+}
+
 static void readback_sees_drawing(void)
 {
     long gid = fx_window(300, 200, 0);
@@ -645,6 +673,7 @@ int main(void)
     setenv("IRISGL_QUIET", "1", 1);
     TEST_RUN(threads_setting);
     TEST_RUN(readback_sees_drawing);
+    TEST_RUN(clears_of_every_width);
     TEST_RUN(order_across_kinds);
     TEST_RUN(long_run_loses_nothing);
     TEST_RUN(fork_child_draws);

@@ -32,15 +32,24 @@ void igl_batch_clear(struct igl_batch *b)
 /* ---- clears ----------------------------------------------------------- */
 
 /* Fills the rectangle [x0, x0+n) x [y0, y1] of a w-wide buffer with one
- * 32-bit value: the first row by hand, the others copied from it, since
+ * 32-bit value: the first row from its first few values by copies of
+ * what is filled so far, doubling, the others copied from it, since
  * memcpy moves memory faster than any loop here (clears are a large part
- * of a frame: 1280x1024 colour and z). */
+ * of a frame: 1280x1024 colour and z, and each band's clear fills a
+ * first row of its own: a loop a value at a time was most of a band
+ * clear's instructions). */
 static void fill_block(uint32_t *buf, int w, int x0, int n, int y0, int y1,
                        uint32_t v)
 {
     uint32_t *first = buf + (size_t)y0 * (size_t)w + (size_t)x0;
-    for (int i = 0; i < n; i++)
+    int filled = n < 8 ? n : 8;
+    for (int i = 0; i < filled; i++)
         first[i] = v;
+    while (filled < n) {
+        int more = filled < n - filled ? filled : n - filled;
+        memcpy(first + filled, first, (size_t)more * sizeof *first);
+        filled += more;
+    }
     for (int y = y0 + 1; y <= y1; y++)
         memcpy(buf + (size_t)y * (size_t)w + (size_t)x0, first,
                (size_t)n * sizeof *first);
