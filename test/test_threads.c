@@ -409,39 +409,50 @@ static void random_scene(uint64_t seed, int w, int h)
     mmode(MSINGLE);
 }
 
+/* Draws scene(seed, w, h) at one thread and at 2 .. threads and
+ * compares every pixel and depth with one thread's; one thread must draw
+ * more than min_drawn pixels off the background. */
+static void same_at_thread_counts(void (*scene)(uint64_t, int, int),
+                                  uint64_t seed, int w, int h, int threads,
+                                  unsigned background, long min_drawn)
+{
+    size_t np = (size_t)w * (size_t)h;
+    unsigned *px1 = NULL;
+    int *z1 = NULL;
+    for (int n = 1; n <= threads; n++) {
+        long gid;
+        irisgl_set_threads(n);
+        gid = fx_window(w, h, 0);
+        scene(seed, w, h);
+        if (n == 1) {
+            long drawn = 0;
+            px1 = fx_copy_pixels();
+            z1 = fx_copy_z();
+            for (size_t i = 0; px1 && i < np; i++)
+                drawn += px1[i] != background;
+            CHECK(drawn > min_drawn, "%dx%d: only %ld pixels drawn", w, h,
+                  drawn);
+        } else if (px1 && z1) {
+            CHECK(memcmp(px1, fx_draw_pixels(), np * sizeof *px1) == 0,
+                  "%dx%d: colour at %d threads differs from 1", w, h, n);
+            CHECK(memcmp(z1, fx_zbuf(), np * sizeof *z1) == 0,
+                  "%dx%d: z at %d threads differs from 1", w, h, n);
+        }
+        winclose(gid);
+    }
+    free(px1);
+    free(z1);
+    irisgl_set_threads(3);
+}
+
 static void random_scenes_same_at_1_2_3_threads(void)
 {
     const int sizes[3][2] = { { 257, 263 }, { 640, 97 }, { 33, 700 } };
     for (int s = 0; s < 3; s++) {
         int w = sizes[s][0], h = sizes[s][1];
-        unsigned *px1 = NULL;
-        int *z1 = NULL;
-        for (int n = 1; n <= 3; n++) {
-            long gid;
-            irisgl_set_threads(n);
-            gid = fx_window(w, h, 0);
-            random_scene(0x5eed + (uint64_t)s, w, h);
-            if (n == 1) {
-                long drawn = 0;
-                px1 = fx_copy_pixels();
-                z1 = fx_copy_z();
-                for (long i = 0; px1 && i < (long)w * h; i++)
-                    drawn += px1[i] != 0xff203040u;
-                CHECK(drawn > (long)w * h / 2, "%dx%d: only %ld pixels drawn",
-                      w, h, drawn);
-            } else if (px1 && z1) {
-                size_t np = (size_t)w * (size_t)h;
-                CHECK(memcmp(px1, fx_draw_pixels(), np * sizeof *px1) == 0,
-                      "%dx%d: colour at %d threads differs from 1", w, h, n);
-                CHECK(memcmp(z1, fx_zbuf(), np * sizeof *z1) == 0,
-                      "%dx%d: z at %d threads differs from 1", w, h, n);
-            }
-            winclose(gid);
-        }
-        free(px1);
-        free(z1);
+        same_at_thread_counts(random_scene, 0x5eed + (uint64_t)s, w, h, 3,
+                              0xff203040u, (long)w * h / 2);
     }
-    irisgl_set_threads(3);
 }
 
 /* ---- the set-up left to the threads, polygon by polygon -------------- */
@@ -525,47 +536,12 @@ static void setup_grid(uint64_t seed, int w, int h)
     grid_end(w, h);
 }
 
-/* Draws scene(seed, w, h) at one thread and at two and compares every
- * pixel and depth; one thread must draw more than min_drawn pixels off
- * the background. */
-static void same_at_one_and_two(void (*scene)(uint64_t, int, int),
-                                uint64_t seed, unsigned background,
-                                long min_drawn)
-{
-    const int w = 320, h = 240;
-    size_t np = (size_t)w * (size_t)h;
-    unsigned *px1 = NULL;
-    int *z1 = NULL;
-    for (int n = 1; n <= 2; n++) {
-        long gid;
-        irisgl_set_threads(n);
-        gid = fx_window(w, h, 0);
-        scene(seed, w, h);
-        if (n == 1) {
-            long drawn = 0;
-            px1 = fx_copy_pixels();
-            z1 = fx_copy_z();
-            for (size_t i = 0; px1 && i < np; i++)
-                drawn += px1[i] != background;
-            CHECK(drawn > min_drawn, "only %ld pixels drawn", drawn);
-        } else if (px1 && z1) {
-            long diff = 0;
-            for (size_t i = 0; i < np; i++)
-                diff += px1[i] != fx_draw_pixels()[i] || z1[i] != fx_zbuf()[i];
-            CHECK(diff == 0, "%ld pixels differ at 2 threads from 1", diff);
-        }
-        winclose(gid);
-    }
-    free(px1);
-    free(z1);
-    irisgl_set_threads(3);
-}
-
 static void setup_on_threads_same_as_one(void)
 {
     /* 192 cells, most holding a polygon of 50 to 150 pixels (some
      * culled, some stippled) */
-    same_at_one_and_two(setup_grid, 0xce11, 0xff102030u, 192 * 25);
+    same_at_thread_counts(setup_grid, 0xce11, 320, 240, 2, 0xff102030u,
+                          192 * 25);
 }
 
 /* Like setup_grid, but each cell changes one thing or nothing, so the
@@ -664,7 +640,8 @@ static void setup_single_changes(uint64_t seed, int w, int h)
 static void setup_follows_single_changes(void)
 {
     /* 300 cells of polygons of some 60 pixels, some culled */
-    same_at_one_and_two(setup_single_changes, 0x51a6, 0xff102030u, 300 * 20);
+    same_at_thread_counts(setup_single_changes, 0x51a6, 320, 240, 2,
+                          0xff102030u, 300 * 20);
 }
 
 int main(void)

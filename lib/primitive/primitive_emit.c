@@ -158,15 +158,12 @@ static void setup_on_thread(const void *state, const void *job,
     igl_band_out_polygon(out, &mode, &poly);
 }
 
-/* Leaves polygon v[0..n-1] (inside the view volume, no user clip planes,
- * no depth cue) to the drawing threads when the sink lets it: 1, or 0
- * when it must go the usual way. */
 /* The window's set-up state for a polygon (inclusive edges or not, two
  * sided or not), rebuilt only when a field it comes from changed: NULL
  * when its pattern is too long to copy. */
-static const struct igl_setup_cache *setup_state(struct igl_context *c,
-                                                 struct igl_window *w,
-                                                 int twoside, int inclusive)
+static struct igl_setup_cache *setup_state(struct igl_context *c,
+                                           struct igl_window *w, int twoside,
+                                           int inclusive)
 {
     const struct igl_state *st = &w->st;
     struct igl_setup_cache *sc = &w->st.setup_cache;
@@ -228,9 +225,8 @@ static int defer_polygon(struct igl_context *c, struct igl_window *w,
     double box[4];
     if (n > SETUP_MOST_VERTICES || !sink->defer_target ||
         !igl_bands_defer_open(c) || !sink->defer_target(c, w, &t) ||
-        !setup_state(c, w, twoside, inclusive))
+        !(sc = setup_state(c, w, twoside, inclusive)))
         return 0;
-    sc = &w->st.setup_cache;
     box[0] = box[2] = HUGE_VAL;
     box[1] = box[3] = -HUGE_VAL;
     /* The vertices are inside the view volume, so no coordinate is NaN
