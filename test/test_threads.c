@@ -457,9 +457,9 @@ static void random_scenes_same_at_1_2_3_threads(void)
 
 /* ---- the set-up left to the threads, polygon by polygon -------------- */
 
-/* The start of a grid scene: lighting defined, the window cleared to
- * 0xff102030 and its z buffer on, coordinates in pixels. */
-static void grid_begin(int w, int h)
+/* The start of a lit scene: lighting defined, the window cleared to
+ * 0xff102030 and its z buffer on, in MVIEWING. */
+static void lit_scene_begin(void)
 {
     define_lighting();
     cpack(0xff102030);
@@ -467,6 +467,12 @@ static void grid_begin(int w, int h)
     zbuffer(TRUE);
     zclear();
     mmode(MVIEWING);
+}
+
+/* The start of a grid scene: that, with coordinates in pixels. */
+static void grid_begin(int w, int h)
+{
+    lit_scene_begin();
     ortho(-0.5, w - 0.5, -0.5, h - 0.5, -1, 1);
 }
 
@@ -644,6 +650,185 @@ static void setup_follows_single_changes(void)
                           0xff102030u, 300 * 20);
 }
 
+/* ---- lighting on the drawing threads --------------------------------- */
+
+/* One of the changes lighting reads, between two vertices or after the
+ * last: a binding, a definition of what is bound, an lmcolor colour, a
+ * ModelView scaling z. */
+static void lighting_change(fx_rng *r, int *local)
+{
+    float diffuse[] = { DIFFUSE, rnd(r, 0, 1), rnd(r, 0, 1), rnd(r, 0, 1),
+                        LMNULL };
+    float position[] = { POSITION, rnd(r, -1, 1), rnd(r, -1, 1), 1, 0,
+                         LMNULL };
+    Matrix zscale = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 },
+                      { 0, 0, 0, 1 } };
+    switch (fx_below(r, 8)) {
+    case 0: lmbind(MATERIAL, 1 + (short)fx_below(r, 3)); break;
+    case 1: lmdef(DEFMATERIAL, 3, 0, diffuse); break;
+    case 2: lmbind(LIGHT1, (*local = !*local) ? 4 : 0); break;
+    case 3: lmbind(LMODEL, (short)(fx_below(r, 2) ? 1 : 3 + fx_below(r, 2)));
+        break;
+    case 4:
+        lmcolor(LMC_DIFFUSE);
+        c3f(diffuse + 1);
+        lmcolor(LMC_COLOR);
+        break;
+    case 5: lmdef(DEFLIGHT, 1, 0, position); break;
+    case 6:             /* the normals' matrix, not the window's points */
+        zscale[2][2] = rnd(r, 0.5, 1.5);
+        loadmatrix(zscale);
+        break;
+    default: lmbind(BACKMATERIAL, (short)fx_below(r, 3)); break;
+    }
+}
+
+/* Lit polygons of either winding, one a cell and some over the window's
+ * edge (clipped), whose lighting changes between vertices now and then:
+ * materials, their definitions, a local light (the eye points read),
+ * one- and two-sided models and a local viewer, lmcolor, the light's
+ * position.  Normals come a vertex each, once before all or after the
+ * vertices; a few vertices take a colour instead; a few polygons have
+ * more vertices than the threads take. */
+static void lighting_between_vertices(uint64_t seed, int w, int h)
+{
+    enum { CELL = 16 };
+    float material3[] = { DIFFUSE, 0.3f, 0.9f, 0.5f, LMNULL };
+    float local_light[] = { LCOLOR, 0.9f, 0.8f, 0.7f, POSITION, 0, 0, 0.5f,
+                            1, LMNULL };
+    float viewer[] = { AMBIENT, 0.1f, 0.1f, 0.1f, LOCALVIEWER, 1, TWOSIDE,
+                       1, LMNULL };
+    float one_sided[] = { AMBIENT, 0.2f, 0.1f, 0.1f, LMNULL };
+    int local = 0;
+    fx_rng r;
+    fx_seed(&r, seed);
+    grid_begin(w, h);
+    lmdef(DEFMATERIAL, 3, 0, material3);
+    lmdef(DEFLIGHT, 4, 0, local_light);
+    lmdef(DEFLMODEL, 3, 0, one_sided);
+    lmdef(DEFLMODEL, 4, 0, viewer);
+    lmbind(MATERIAL, 1);
+    lmbind(BACKMATERIAL, 2);
+    lmbind(LIGHT0, 1);
+    lmbind(LMODEL, 1);
+    for (int cy = -CELL / 2; cy + CELL / 2 <= h; cy += CELL)
+        for (int cx = -CELL / 2; cx + CELL / 2 <= w; cx += CELL) {
+            double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
+            long style = fx_below(&r, 4);
+            int n = fx_below(&r, 12) ? 3 + (int)fx_below(&r, 4) : 40;
+            double turn = fx_below(&r, 2) ? 1 : -1;
+            if (fx_below(&r, 8) == 0)
+                backface(fx_below(&r, 2));
+            if (style == 1)
+                n3f((float[3]){ rnd(&r, -1, 1), rnd(&r, -1, 1), 1 });
+            bgnpolygon();
+            for (int i = 0; i < n; i++) {
+                double a = turn * 6.283185307179586 * (i + rnd(&r, 0, 0.5)) / n;
+                float v[3] = { (float)(mx + 7 * cos(a)),
+                               (float)(my + 7 * sin(a)), rnd(&r, -0.5, 0.5) };
+                float nv[3] = { rnd(&r, -1, 1), rnd(&r, -1, 1),
+                                rnd(&r, 0.2, 1) };
+                if (fx_below(&r, 5) == 0)
+                    lighting_change(&r, &local);
+                if (style == 0)
+                    n3f(nv);
+                else if (style == 3 && fx_below(&r, 6) == 0)
+                    random_colour(&r);
+                else if (style == 3)
+                    n3f(nv);
+                v3f(v);
+            }
+            if (style == 2)
+                n3f((float[3]){ rnd(&r, -1, 1), rnd(&r, -1, 1), 1 });
+            if (fx_below(&r, 5) == 0)
+                lighting_change(&r, &local);
+            endpolygon();
+        }
+    lmbind(LIGHT1, 0);
+    lmbind(LMODEL, 0);
+    lmbind(MATERIAL, 0);
+    grid_end(w, h);
+}
+
+static void lighting_between_vertices_same_as_one(void)
+{
+    /* some 300 cells of polygons of some 150 pixels */
+    same_at_thread_counts(lighting_between_vertices, 0x11947, 320, 240, 3,
+                          0xff102030u, 300 * 60);
+}
+
+/* Polygons the view volume cuts, clipped on the drawing threads: a
+ * perspective view over a ground of quads, some reaching behind the eye
+ * (w < 0) and out of the window's sides, lit a normal a vertex or
+ * coloured, flat or Gouraud, of either winding under two-sided
+ * lighting, backface culling now and then. */
+static void clipped_scene(uint64_t seed, int w, int h)
+{
+    fx_rng r;
+    fx_seed(&r, seed);
+    lit_scene_begin();
+    perspective(600, (float)w / (float)h, 0.5f, 60.0f);
+    lookat(0, 1.5f, 4, 0, 0, -10, 0);
+    lmbind(MATERIAL, 1);
+    lmbind(BACKMATERIAL, 2);
+    lmbind(LIGHT0, 1);
+    for (int i = 0; i < 160; i++) {
+        float x = rnd(&r, -25, 25), z = rnd(&r, -45, 6);
+        float sx = rnd(&r, 0.5, 9), sz = rnd(&r, 0.5, i % 3 ? 9 : 40);
+        float y = rnd(&r, -1, 1.2f);
+        int turn = (int)fx_below(&r, 2), lit = fx_below(&r, 3) != 0;
+        float nv[3] = { rnd(&r, -0.5, 0.5), 1, rnd(&r, -0.5, 0.5) };
+        float corner[4][3] = { { x, y, z }, { x + sx, y, z },
+                               { x + sx, y + rnd(&r, -1, 1), z + sz },
+                               { x, y, z + sz } };
+        lmbind(LMODEL, lit ? 1 : 0);
+        shademodel(fx_below(&r, 3) ? GOURAUD : FLAT);
+        if (fx_below(&r, 6) == 0)
+            backface(fx_below(&r, 2));
+        bgnpolygon();
+        for (int k = 0; k < 4; k++) {
+            const float *p = corner[turn ? 3 - k : k];
+            if (lit) {
+                nv[0] += rnd(&r, -0.2, 0.2);
+                n3f(nv);
+            } else {
+                random_colour(&r);
+            }
+            v3f(p);
+        }
+        endpolygon();
+    }
+    {
+        /* A strip of ground under the eye from 40 ahead to 40 behind:
+         * its four corners project to rows near the horizon (one band),
+         * the far two mirrored, but what is left of it after clipping
+         * reaches down to the window's bottom. */
+        Matrix eye = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 },
+                       { 0, 0, 0, 1 } };
+        float strip[4][3] = { { -1, -1, -40 }, { 1, -1, -40 }, { 1, -1, 40 },
+                              { -1, -1, 40 } };
+        loadmatrix(eye);
+        backface(FALSE);
+        cpack(0xff40c0f0);
+        bgnpolygon();
+        for (int k = 0; k < 4; k++)
+            v3f(strip[k]);
+        endpolygon();
+    }
+    lmbind(LMODEL, 0);
+    lmbind(MATERIAL, 0);
+    backface(FALSE);
+    shademodel(GOURAUD);
+    zbuffer(FALSE);
+    mmode(MSINGLE);
+}
+
+static void clipped_polygons_same_as_one(void)
+{
+    same_at_thread_counts(clipped_scene, 0xc11b, 320, 240, 3, 0xff102030u,
+                          320 * 240 / 3);
+}
+
 int main(void)
 {
     setenv("IRISGL_THREADS", "3", 1);
@@ -657,5 +842,7 @@ int main(void)
     TEST_RUN(random_scenes_same_at_1_2_3_threads);
     TEST_RUN(setup_on_threads_same_as_one);
     TEST_RUN(setup_follows_single_changes);
+    TEST_RUN(lighting_between_vertices_same_as_one);
+    TEST_RUN(clipped_polygons_same_as_one);
     return test_finish();
 }

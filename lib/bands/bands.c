@@ -452,6 +452,24 @@ static size_t job_state_for(struct igl_bands *tl, struct igl_batch *b,
     return at;
 }
 
+/* A job's rows: like a recorded polygon's, a row more each way than
+ * the rows whose centres it spans, and a little for snapping. */
+static int job_bands(const struct igl_raster_target *t, const double box[4],
+                     size_t *b0, size_t *b1)
+{
+    return band_range(t, box[2] - 1.25, box[3] + 1.25, b0, b1);
+}
+
+int igl_bands_job_reach(const struct igl_raster_target *t,
+                        const double box[4])
+{
+    size_t b0, b1;
+    if (!(box[2] <= box[3]) || !(box[3] - box[2] < 1e9) ||
+        !job_bands(t, box, &b0, &b1))
+        return 0;
+    return (int)(b1 - b0 + 1);
+}
+
 int igl_bands_defer_polygon(struct igl_context *c,
                             const struct igl_raster_target *t,
                             const double box[4], igl_band_setup_fn *fn,
@@ -462,13 +480,11 @@ int igl_bands_defer_polygon(struct igl_context *c,
     static const struct igl_raster_mode no_mode;
     struct igl_batch *b;
     size_t used, st, js, data, b0, b1;
-    /* Like a recorded polygon's: a row more each way than the rows
-     * whose centres it spans, and a little for snapping. */
     if (!(box[0] <= box[1]) || !(box[2] <= box[3]) ||
         !(box[1] - box[0] < 1e9) || !(box[3] - box[2] < 1e9) ||
         !(b = recording(c, t)))
         return 0;
-    if (!band_range(t, box[2] - 1.25, box[3] + 1.25, &b0, &b1)) {
+    if (!job_bands(t, box, &b0, &b1)) {
         leave(c);
         return 1;               /* it reaches none of the clip's rows */
     }

@@ -91,6 +91,12 @@ int igl_bands_defer_polygon(struct igl_context *c,
                             unsigned long *name, const void *job,
                             size_t job_bytes);
 
+/* How many bands would run a job drawing into t whose polygon lies
+ * inside box (as igl_bands_defer_polygon takes them): 0 when none.  A
+ * caller may do once what each of them would do again. */
+int igl_bands_job_reach(const struct igl_raster_target *t,
+                        const double box[4]);
+
 /* From a set-up function: its polygon, drawn with mode m. */
 void igl_band_out_polygon(struct igl_band_out *out,
                           const struct igl_raster_mode *m,

@@ -23,11 +23,18 @@ struct igl_clip_vertex {
     float a[IGL_CLIP_MAX_ATTR];
 };
 
-/* Buffers the clipper reuses between polygons (owned by the caller). */
+/* Buffers the clipper reuses between polygons (owned by the caller).
+ * It grows a buffer only when it holds fewer vertices than
+ * IGL_CLIP_ROOM(n) for a polygon of n vertices, so a caller that must
+ * not allocate (a drawing thread) may lend buffers that large. */
 struct igl_clip_work {
     struct igl_clip_vertex *buf[2];
     size_t cap[2];
 };
+
+/* Each plane adds a vertex at most, and each pass asks for room for
+ * twice what it is given. */
+#define IGL_CLIP_ROOM(n) (2 * ((n) + IGL_CLIP_PLANES))
 
 /* Bit i set: outside plane i (-x, +x, -y, +y, -z, +z, w epsilon).
  * Non-finite positions are outside all.  The sums are float: the sign of

@@ -62,6 +62,7 @@ struct igl_matrices {
     int have_projection;
     /* Derived on demand (dirty is set by every change). */
     int dirty;
+    unsigned long updates;              /* derivations so far */
     igl_mat4 object_to_clip;
     float normal_matrix[3][3];          /* inverse transpose of MV's 3x3 */
 };
@@ -182,6 +183,8 @@ struct igl_state {
     /* The polygon set-up state the drawing threads read, built from the
      * raster mode above and a few fields (primitive/setup.h). */
     struct igl_setup_cache setup_cache;
+    /* ... and with a copy of the lighting setups (the same header). */
+    struct igl_lit_cache lit_cache;
     /* ---- end of the raster mode chosen once ---- */
 };
 

@@ -28,20 +28,10 @@
 
 /* ---- vertices -------------------------------------------------------- */
 
-static void eye_normal(struct igl_state *st, const float n[3], float out[3])
+static void eye_normal(const struct igl_state *st, const float n[3],
+                       float out[3])
 {
-    const float (*nm)[3] = (const float (*)[3])st->m.normal_matrix;
-    float x = n[0], y = n[1], z = n[2];
-    double len;
-    out[0] = x * nm[0][0] + y * nm[1][0] + z * nm[2][0];
-    out[1] = x * nm[0][1] + y * nm[1][1] + z * nm[2][1];
-    out[2] = x * nm[0][2] + y * nm[1][2] + z * nm[2][2];
-    /* Normals are renormalised after transformation (scale, NAUTO). */
-    len = sqrt((double)out[0] * out[0] + (double)out[1] * out[1] +
-               (double)out[2] * out[2]);
-    if (len > 0 && isfinite(len))
-        for (int j = 0; j < 3; j++)
-            out[j] = (float)(out[j] / len);
+    igl_normal_to_eye((const float (*)[3])st->m.normal_matrix, n, out);
 }
 
 static void light_with(struct igl_context *c, struct igl_state *st,
@@ -50,7 +40,65 @@ static void light_with(struct igl_context *c, struct igl_state *st,
     float n[3];
     eye_normal(st, normal, n);
     igl_light_vertex(c, st, v->eye, n, v->front, v->back);
-    v->pending_normal = 0;
+    v->light = IGL_VERTEX_LIT;
+}
+
+/* Lighting left for the drawing threads (light.h): a polygon vertex
+ * keeps its normal and is lit when its polygon is drawn, its normal
+ * taken to eye space with the polygon's normal matrix (as->unlit_nm). */
+static void leave_unlit(struct igl_vertex *v, const float normal[3])
+{
+    memcpy(v->normal, normal, sizeof v->normal);
+    v->light = IGL_VERTEX_UNLIT;
+}
+
+/* Lights the unlit ones of vertices v[0..n-1], their normals taken to
+ * eye space with nm, from the setups as they were built when they were
+ * made. */
+static void light_unlit(const struct igl_state *st, struct igl_vertex *v,
+                        long n, const float nm[3][3])
+{
+    for (long i = 0; i < n; i++)
+        if (v[i].light == IGL_VERTEX_UNLIT) {
+            float en[3];
+            igl_normal_to_eye(nm, v[i].normal, en);
+            igl_light_vertex_as_built(st, v[i].eye, en, v[i].front,
+                                      v[i].back);
+            v[i].light = IGL_VERTEX_LIT;
+        }
+}
+
+/* hold_lighting's way when the setups are stale or the normal matrix
+ * changed. */
+static void rebuild_lighting(struct igl_context *c, struct igl_state *st)
+{
+    if (st->as.unlit) {
+        light_unlit(st, st->as.verts, st->as.count,
+                    (const float (*)[3])st->as.unlit_nm);
+        st->as.unlit = 0;
+    }
+    igl_light_build(c, st);
+}
+
+/* Before a vertex of a polygon whose vertices may be left unlit is lit
+ * or left (its matrices up to date): the setups are built, and when a
+ * binding or definition since the last vertex made them stale, or the
+ * ModelView changed, the vertices left unlit are lit first, as they
+ * would have been (lmbind, lmdef, an lmcolor colour or a matrix call
+ * between a polygon's vertices).  The normal matrix the next ones go
+ * with is then the current one. */
+static inline void hold_lighting(struct igl_context *c, struct igl_state *st)
+{
+    struct igl_assembly *as = &st->as;
+    if (!igl_light_built(st) ||
+        (as->unlit && as->unlit_nm_updates != st->m.updates &&
+         memcmp(as->unlit_nm, st->m.normal_matrix,
+                sizeof as->unlit_nm) != 0))
+        rebuild_lighting(c, st);
+    if (!as->unlit || as->unlit_nm_updates != st->m.updates) {
+        memcpy(as->unlit_nm, st->m.normal_matrix, sizeof as->unlit_nm);
+        as->unlit_nm_updates = st->m.updates;
+    }
 }
 
 static int in_polygon(const struct igl_assembly *as)
@@ -91,16 +139,26 @@ static void make_vertex(struct igl_context *c, struct igl_state *st,
         igl_matrix_update(&st->m);
     igl_mat4_apply_xyzw((const float (*)[4])st->m.object_to_clip, x, y, z, w,
                         v->clip);
-    v->pending_normal = 0;
+    v->light = IGL_VERTEX_LIT;
     if (st->last_attribute == IGL_LAST_NORMAL && igl_light_enabled(st) &&
         lit_in_rgb(c, st)) {
         int pending = in_polygon(&st->as) && !st->as.normal_since_vertex;
-        if (pending || igl_light_needs_eye(c, st))
-            eye_point(st, x, y, z, w, v->eye);
-        if (pending)
-            v->pending_normal = 1;
-        else
-            light_with(c, st, v, st->normal);
+        if (st->as.light_later) {
+            hold_lighting(c, st);
+            if (pending || igl_light_built_needs_eye(st))
+                eye_point(st, x, y, z, w, v->eye);
+            if (pending)
+                v->light = IGL_VERTEX_PENDING;
+            else
+                leave_unlit(v, st->normal);
+        } else {
+            if (pending || igl_light_needs_eye(c, st))
+                eye_point(st, x, y, z, w, v->eye);
+            if (pending)
+                v->light = IGL_VERTEX_PENDING;
+            else
+                light_with(c, st, v, st->normal);
+        }
     } else {
         memcpy(v->front, st->color, sizeof v->front);
         memcpy(v->back, st->color, sizeof v->back);
@@ -108,25 +166,33 @@ static void make_vertex(struct igl_context *c, struct igl_state *st,
     st->as.normal_since_vertex = 0;
 }
 
-/* Lights the polygon's pending vertices with normal n.  They all came
- * after the last normal, so only vertices from pending_from on can be
- * pending: each vertex is looked at once.  When lighting reads no eye
- * points, a vertex's colour depends only on n and the state, so the
- * first one lit gives the colour of the others (one surface normal
- * before a polygon's vertices). */
+/* Lights the polygon's pending vertices with normal n, or leaves them
+ * unlit with it.  They all came after the last normal, so only vertices
+ * from pending_from on can be pending: each vertex is looked at once.
+ * When lighting reads no eye points, a vertex's colour depends only on n
+ * and the state, so the first one lit gives the colour of the others
+ * (one surface normal before a polygon's vertices); on the drawing
+ * threads, a vertex with the normal of the one before it does the same
+ * (setup.c). */
 static void light_pending(struct igl_context *c, struct igl_state *st,
                           const float n[3])
 {
     struct igl_vertex *first = NULL;
-    int alike = !igl_light_needs_eye(c, st);
+    int later = st->as.light_later, alike;
+    if (later)
+        hold_lighting(c, st);
+    alike = !later && !igl_light_needs_eye(c, st);
     for (long i = st->as.pending_from; i < st->as.count; i++) {
         struct igl_vertex *v = &st->as.verts[i];
-        if (!v->pending_normal)
+        if (v->light != IGL_VERTEX_PENDING)
             continue;
-        if (first && alike) {
+        if (later) {
+            leave_unlit(v, n);
+            st->as.unlit++;
+        } else if (first && alike) {
             memcpy(v->front, first->front, sizeof v->front);
             memcpy(v->back, first->back, sizeof v->back);
-            v->pending_normal = 0;
+            v->light = IGL_VERTEX_LIT;
         } else {
             light_with(c, st, v, n);
             first = v;
@@ -166,8 +232,9 @@ static void polygon_vertex(struct igl_context *c, struct igl_state *st,
     v += as->count;
     *v = made;
     /* keeps pending_from at the first vertex that may be pending */
-    if (!v->pending_normal && as->pending_from == as->count)
+    if (v->light != IGL_VERTEX_PENDING && as->pending_from == as->count)
         as->pending_from++;
+    as->unlit += v->light == IGL_VERTEX_UNLIT;
     as->count++;
 }
 
@@ -206,6 +273,8 @@ static void start(struct igl_state *st, enum igl_primitive prim)
     st->as.pending_from = 0;
     st->as.emitted = 0;
     st->as.tmesh_parity = 0;
+    st->as.light_later = 0;
+    st->as.unlit = 0;
 }
 
 /* Ends the open primitive, drawing what it still holds. */
@@ -216,7 +285,8 @@ static void finish_primitive(struct igl_context *c, struct igl_window *w)
     if (in_polygon(as)) {
         struct igl_vertex *verts;
         size_t cap;
-        long count;
+        long count, unlit;
+        float nm[3][3];
         int old_style = as->prim == IGL_PRIM_OLDPOLYGON;
         resolve_pending(c, st, st->normal);
         /* The list is taken from the assembly while it is drawn: a warning
@@ -226,15 +296,28 @@ static void finish_primitive(struct igl_context *c, struct igl_window *w)
         verts = as->verts;
         cap = as->cap;
         count = as->count;
+        unlit = as->unlit;
+        if (unlit)
+            memcpy(nm, as->unlit_nm, sizeof nm);
         as->verts = NULL;
         as->cap = 0;
         as->prim = IGL_PRIM_NONE;
         as->count = 0;
         as->pending_from = 0;
+        as->light_later = 0;
+        as->unlit = 0;
         /* A trailing normal belonged to this polygon (Figure 4.4). */
         as->normal_since_vertex = 0;
-        if (count > 0)
+        /* Its vertices are lit on the drawing threads when all were left
+         * unlit and it goes there, else here now. */
+        if (count > 0 &&
+            !(unlit == count &&
+              igl_prim_emit_unlit_polygon(c, w, verts, count, count - 1,
+                                          (const float (*)[3])nm))) {
+            if (unlit)
+                light_unlit(st, verts, count, (const float (*)[3])nm);
             igl_prim_emit_polygon(c, w, verts, count, count - 1, old_style);
+        }
         if (!as->verts) {
             as->verts = verts;
             as->cap = cap;
@@ -266,6 +349,8 @@ void igl_prim_begin(struct igl_context *c, long prim)
         finish_primitive(c, w);
     }
     start(&w->st, (enum igl_primitive)prim);
+    if (prim == IGL_PRIM_POLYGON)
+        w->st.as.light_later = igl_prim_threads_take_polygons(c);
 }
 
 void igl_prim_end(struct igl_context *c, long prim)

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "light_state.h"
 #include "raster.h"
 
 /* The viewport as the window mapping uses it: NDC -1..1 covers the
@@ -38,9 +39,11 @@ struct igl_setup_state {
  * build (igl_fragment_mode_builds), the viewport, lsetdepth, backface,
  * frontface, two-sided lighting and the old-style polygons' inclusive
  * edges.  name is what the bands call its bytes (igl_bands_defer_polygon),
- * 0 until they name them; zeroed with the rest when the state is. */
+ * 0 until they name them; zeroed with the rest when the state is.
+ * rebuilds counts the builds, for the state built from this one. */
 struct igl_setup_cache {
     int valid;
+    unsigned long rebuilds;
     unsigned long mode_builds;
     struct igl_rect viewport;
     long znear, zfar;
@@ -48,6 +51,22 @@ struct igl_setup_cache {
     size_t bytes;               /* of state, through its pattern's rows */
     unsigned long name;
     struct igl_setup_state state;
+};
+
+/* The most bytes of the head of that state (setup.c). */
+#define IGL_LIT_HEAD_MOST 64
+
+/* A window's state for polygons whose vertices are lit on the drawing
+ * threads (setup.c lays it out): a head with the normal matrix, a copy
+ * of the lighting setups (light.h) and the set-up state above, with the
+ * builds of the last two it was made from; name as above. */
+struct igl_lit_cache {
+    int valid;
+    unsigned long setup_rebuilds, light_builds;
+    size_t bytes;
+    unsigned long name;
+    _Alignas(16) unsigned char state[IGL_LIT_HEAD_MOST + IGL_LIGHT_COPY_MOST +
+                                     sizeof(struct igl_setup_state)];
 };
 
 #endif

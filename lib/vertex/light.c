@@ -4,19 +4,13 @@
  *
  * Owns the three definition tables (materials, lights, lighting models)
  * that lmdef fills, the bindings lmbind makes in each window, lmcolor's
- * redirection of colour commands, and the per-vertex evaluation of the
- * thesis's lighting equation (chapter II):
- *
- *   C = Cme + Csa*Cma + sum over lights of
- *       atten * spot * [Cla*Cma + Cl*Cmd*max(N.L, 0)
- *                       + Cl*Cms*max(N.H, 0)^Emss]
- *
- * with H the normalised halfway vector of L and the eye direction V
- * (V = (0,0,1) for IRIS GL's default infinite viewer), specular only
- * where N.L > 0 and SHININESS 0 meaning no specular.  Attenuation and
- * spot factors apply to local lights only.  Each channel is clamped.
+ * redirection of colour commands, and each window's setups: the terms
+ * of the thesis's lighting equation (chapter II) with its material and
+ * lights folded in, built when they are first needed after a change.
+ * light_equation.c evaluates the equation from them.
  */
 #include "light.h"
+#include "light_int.h"
 
 #include <math.h>
 #include <string.h>
@@ -298,17 +292,6 @@ static void invalidate_setups(struct igl_context *c)
     }
 }
 
-static void normalize3(float v[3])
-{
-    double len = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] +
-                      (double)v[2] * v[2]);
-    if (len > 0 && isfinite(len)) {
-        v[0] = (float)(v[0] / len);
-        v[1] = (float)(v[1] / len);
-        v[2] = (float)(v[2] / len);
-    }
-}
-
 /* Light positions and spot directions go to eye space with the ModelView
  * current when the light is bound (lmbind(3G), 1987 edition). */
 static void place_light(struct igl_state *st, int slot,
@@ -321,7 +304,7 @@ static void place_light(struct igl_state *st, int slot,
     igl_mat4_apply(mv, def->position, st->light.light_eye_position[slot]);
     igl_mat4_apply(mv, dir, out);
     copy3(st->light.light_eye_spot[slot], out);
-    normalize3(st->light.light_eye_spot[slot]);
+    igl_light_normalize3(st->light.light_eye_spot[slot]);
 }
 
 static void refresh_bound(struct igl_context *c, long deftype, long index,
@@ -439,6 +422,25 @@ void igl_light_lmcolor(struct igl_context *c, long mode)
     w->st.light.lmcolor_mode = (int)mode;
 }
 
+const struct igl_lmodel *igl_light_bound_lmodel(struct igl_context *c,
+                                                const struct igl_state *st,
+                                                struct igl_lmodel *room)
+{
+    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels,
+                                          st->light.lmodel);
+    if (lm)
+        return lm;
+    lmodel_defaults(room);
+    return room;
+}
+
+const struct igl_light *igl_light_bound_light(struct igl_context *c,
+                                              const struct igl_state *st,
+                                              int slot)
+{
+    return def_get(&c->lmdefs.lights, st->light.light[slot]);
+}
+
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st)
 {
     const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels,
@@ -472,271 +474,4 @@ int igl_light_color_command(struct igl_context *c, struct igl_state *st,
     st->light.front_setup.valid = 0;
     st->light.back_setup.valid = 0;
     return 1;
-}
-
-/* ---- evaluation ------------------------------------------------------ */
-
-static void build_setup(struct igl_context *c, struct igl_state *st,
-                        const struct igl_material *mat,
-                        struct igl_light_setup *s)
-{
-    const struct igl_lmodel *lm = def_get(&c->lmdefs.lmodels,
-                                          st->light.lmodel);
-    struct igl_lmodel lmd;
-    if (!lm) {
-        lmodel_defaults(&lmd);
-        lm = &lmd;
-    }
-    for (int k = 0; k < 3; k++)
-        s->base[k] = mat->emission[k] + lm->ambient[k] * mat->ambient[k];
-    s->base[3] = 0.0f;
-    s->shininess = mat->shininess;
-    s->alpha = mat->alpha;
-    s->localviewer = lm->localviewer;
-    s->needs_eye = lm->localviewer;
-    s->twoside = lm->twoside;
-    s->attenuation[0] = lm->attenuation[0];
-    s->attenuation[1] = lm->attenuation[1];
-    s->attenuation[2] = lm->attenuation2;
-    s->nterms = 0;
-    for (int slot = 0; slot < MAXLIGHTS; slot++) {
-        const struct igl_light *def = def_get(&c->lmdefs.lights,
-                                              st->light.light[slot]);
-        struct igl_light_term *t = &s->term[s->nterms];
-        const float *p = st->light.light_eye_position[slot];
-        if (!def)
-            continue;
-        memset(t, 0, sizeof *t);
-        t->local = p[3] != 0.0f;
-        for (int k = 0; k < 3; k++) {
-            t->ambient[k] = def->ambient[k] * mat->ambient[k];
-            t->diffuse[k] = def->lcolor[k] * mat->diffuse[k];
-            t->specular[k] = def->lcolor[k] * mat->specular[k];
-        }
-        if (t->local) {
-            for (int k = 0; k < 3; k++)
-                t->position[k] = p[k] / p[3];
-        } else {
-            copy3(t->direction, p);
-            normalize3(t->direction);
-            copy3(t->halfway, t->direction);
-            t->halfway[2] += 1.0f;
-            normalize3(t->halfway);
-        }
-        s->needs_eye |= t->local;
-        copy3(t->spot_direction, st->light.light_eye_spot[slot]);
-        t->spot_exponent = def->spot_exponent;
-        t->spot_cos_cutoff = def->spot_cutoff >= 180.0f || !t->local
-            ? -2.0f
-            : (float)cos(def->spot_cutoff * 3.14159265358979323846 / 180.0);
-        s->nterms++;
-    }
-    s->valid = 1;
-}
-
-static float clamp01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
-static float dot3(const float a[3], const float b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/* Attenuation times spot factor of a local light seen from eye point P;
- * also returns the unit vector L towards the light. */
-static float local_factor(const struct igl_light_setup *s,
-                          const struct igl_light_term *t, const float eye[3],
-                          float l[3])
-{
-    double d2, d, denom;
-    float f;
-    for (int k = 0; k < 3; k++)
-        l[k] = t->position[k] - eye[k];
-    d2 = dot3(l, l);
-    d = sqrt(d2);
-    if (d > 0) {
-        for (int k = 0; k < 3; k++)
-            l[k] = (float)(l[k] / d);
-    }
-    denom = s->attenuation[0] + s->attenuation[1] * d + s->attenuation[2] * d2;
-    f = denom > 1.0 ? (float)(1.0 / denom) : 1.0f;
-    if (t->spot_cos_cutoff > -1.5f) {
-        float minus_l[3] = { -l[0], -l[1], -l[2] };
-        float cosang = dot3(minus_l, t->spot_direction);
-        if (cosang < t->spot_cos_cutoff)
-            return 0.0f;
-        if (t->spot_exponent > 0)
-            f *= powf(cosang > 0 ? cosang : 0, t->spot_exponent);
-    }
-    return f;
-}
-
-/* Adds one light's ambient, diffuse and specular terms to c, for any
- * light and viewer (v: the unit eye direction). */
-static void add_term(const struct igl_light_setup *s,
-                     const struct igl_light_term *t, const float eye[3],
-                     const float v[3], const float n[3], float c[3])
-{
-    float l[3], h[3], f = 1.0f, ndl;
-    if (t->local) {
-        f = local_factor(s, t, eye, l);
-        if (f == 0.0f)
-            return;
-    } else {
-        copy3(l, t->direction);
-    }
-    ndl = dot3(n, l);
-    for (int k = 0; k < 3; k++)
-        c[k] += f * t->ambient[k];
-    if (ndl <= 0.0f)
-        return;
-    for (int k = 0; k < 3; k++)
-        c[k] += f * t->diffuse[k] * ndl;
-    if (s->shininess <= 0.0f)
-        return;
-    if (t->local || s->localviewer) {
-        for (int k = 0; k < 3; k++)
-            h[k] = l[k] + v[k];
-        normalize3(h);
-    } else {
-        copy3(h, t->halfway);
-    }
-    float ndh = dot3(n, h);
-    if (ndh > 0.0f) {
-        float sp = f * powf(ndh, s->shininess);
-        for (int k = 0; k < 3; k++)
-            c[k] += t->specular[k] * sp;
-    }
-}
-
-/* Four channels at once (GCC's and clang's vector types, which the
- * library's compilers have): each channel's sum is the one the scalar
- * sums gave, product by product in the same order, so the same bits;
- * channel 3 carries zeros.  The general term (add_term) stays scalar: its
- * products by the local factor are few next to its square roots. */
-typedef float rgb4 __attribute__((vector_size(16)));
-
-static rgb4 rgb4_at(const float p[4])
-{
-    rgb4 v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-/* The same for an infinite light seen by the infinite viewer: the
- * factor f of add_term is 1 there, and 1 * x is exactly x, so leaving
- * the products out gives the same bits. */
-static void add_infinite_term(const struct igl_light_setup *s,
-                              const struct igl_light_term *t,
-                              const float n[3], rgb4 *c)
-{
-    float ndl = dot3(n, t->direction), ndh;
-    *c += rgb4_at(t->ambient);
-    if (ndl <= 0.0f)
-        return;
-    *c += rgb4_at(t->diffuse) * ndl;
-    if (s->shininess <= 0.0f)
-        return;
-    ndh = dot3(n, t->halfway);
-    if (ndh > 0.0f)
-        *c += rgb4_at(t->specular) * powf(ndh, s->shininess);
-}
-
-/* Each channel of the colour is clamped to 0..1, into out and, when
- * not NULL, also.  Stored twice rather than copied: out was just stored
- * a float at a time, and one wide load of it would wait for every store
- * before it (igl_mat4_apply_xyzw, matrix.h). */
-static inline void clamped(const float c[3], float alpha, float out[4],
-                           float *also)
-{
-    float r = clamp01(c[0]), g = clamp01(c[1]), b = clamp01(c[2]);
-    float a = clamp01(alpha);
-    out[0] = r;
-    out[1] = g;
-    out[2] = b;
-    out[3] = a;
-    if (also) {
-        also[0] = r;
-        also[1] = g;
-        also[2] = b;
-        also[3] = a;
-    }
-}
-
-/* The colour under infinite lights and the infinite viewer only, its
- * sums kept in registers. */
-static void evaluate_infinite(const struct igl_light_setup *s,
-                              const float n[3], float out[4], float *also)
-{
-    rgb4 c = rgb4_at(s->base);
-    float sum[3];
-    for (int i = 0; i < s->nterms; i++)
-        add_infinite_term(s, &s->term[i], n, &c);
-    sum[0] = c[0];
-    sum[1] = c[1];
-    sum[2] = c[2];
-    clamped(sum, s->alpha, out, also);
-}
-
-static void evaluate_any(const struct igl_light_setup *s, const float eye[3],
-                         const float n[3], float out[4], float *also)
-{
-    float c[3] = { s->base[0], s->base[1], s->base[2] };
-    float v[3] = { 0, 0, 1 };
-    if (s->localviewer) {
-        v[0] = -eye[0];
-        v[1] = -eye[1];
-        v[2] = -eye[2];
-        normalize3(v);
-    }
-    for (int i = 0; i < s->nterms; i++)
-        add_term(s, &s->term[i], eye, v, n, c);
-    clamped(c, s->alpha, out, also);
-}
-
-/* The colour into out (and also, when not NULL). */
-static void evaluate(const struct igl_light_setup *s, const float eye[3],
-                     const float n[3], float out[4], float *also)
-{
-    if (s->needs_eye)
-        evaluate_any(s, eye, n, out, also);
-    else
-        evaluate_infinite(s, n, out, also);
-}
-
-/* Builds the front setup if it is stale; the back one shares its lights
- * and lighting model. */
-static const struct igl_light_setup *front_setup(struct igl_context *c,
-                                                 struct igl_state *st)
-{
-    struct igl_lighting *l = &st->light;
-    if (!l->front_setup.valid)
-        build_setup(c, st, &l->front, &l->front_setup);
-    return &l->front_setup;
-}
-
-int igl_light_needs_eye(struct igl_context *c, struct igl_state *st)
-{
-    return front_setup(c, st)->needs_eye;
-}
-
-void igl_light_vertex(struct igl_context *c, struct igl_state *st,
-                      const float eye[3], const float normal[3],
-                      float front[4], float back[4])
-{
-    struct igl_lighting *l = &st->light;
-    const struct igl_light_setup *fs = front_setup(c, st);
-    /* one-sided: the back colour is the front's */
-    evaluate(fs, eye, normal, front, back && !fs->twoside ? back : NULL);
-    if (back && fs->twoside) {
-        /* Two-sided lighting lights back faces with the reversed normal
-         * and BACKMATERIAL when one is bound. */
-        float rn[3] = { -normal[0], -normal[1], -normal[2] };
-        if (!l->back_setup.valid)
-            build_setup(c, st, l->backmaterial ? &l->back : &l->front,
-                        &l->back_setup);
-        evaluate(&l->back_setup, eye, rn, back, NULL);
-    }
 }

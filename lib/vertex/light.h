@@ -48,4 +48,54 @@ int igl_light_needs_eye(struct igl_context *c, struct igl_state *st);
 /* Whether the bound lighting model asks for two-sided lighting. */
 int igl_light_twoside(struct igl_context *c, const struct igl_state *st);
 
+/* ---- lighting left for later ----
+ * The primitive stage may keep a polygon's vertices unlit, with their
+ * eye points and unit eye-space normals, and light them when the
+ * polygon is drawn: here, or on a drawing thread from a copy.  They must
+ * be lit from the setups (the lighting equation's terms) as they were
+ * when the vertices were made.  Bindings and definitions only mark the
+ * setups stale; igl_light_vertex, igl_light_needs_eye and igl_light_build
+ * rebuild them.  So a caller holding unlit vertices lights them with
+ * igl_light_vertex_as_built before it calls those while igl_light_built
+ * says no. */
+
+/* Whether the setups are built for the current bindings (both sides,
+ * with two-sided lighting).  Asked before every vertex left unlit. */
+static inline int igl_light_built(const struct igl_state *st)
+{
+    const struct igl_lighting *l = &st->light;
+    return l->front_setup.valid &&
+           (!l->front_setup.twoside || l->back_setup.valid);
+}
+
+/* igl_light_needs_eye of built setups, without building. */
+static inline int igl_light_built_needs_eye(const struct igl_state *st)
+{
+    return st->light.front_setup.needs_eye;
+}
+
+/* Builds them if they are stale. */
+void igl_light_build(struct igl_context *c, struct igl_state *st);
+
+/* Lights one vertex as igl_light_vertex does, from the setups as last
+ * built, stale or not. */
+void igl_light_vertex_as_built(const struct igl_state *st, const float eye[3],
+                               const float normal[3], float front[4],
+                               float back[4]);
+
+/* Copies the setups as last built into copy (16-byte aligned, room for
+ * IGL_LIGHT_COPY_MOST bytes); returns the bytes written, a multiple of
+ * 16.  The copy is plain bytes: it may be moved and read on any thread. */
+size_t igl_light_copy(const struct igl_state *st, void *copy);
+
+/* Whether the copy's lighting reads eye points (igl_light_needs_eye). */
+int igl_light_copy_needs_eye(const void *copy);
+
+/* The colour of the side shown of a vertex lit from a copy: back_shown
+ * is whether two-sided lighting shows the polygon's back.  The bits
+ * igl_light_vertex gives that side. */
+void igl_light_copy_vertex(const void *copy, const float eye[3],
+                           const float normal[3], int back_shown,
+                           float out[4]);
+
 #endif

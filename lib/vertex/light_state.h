@@ -95,6 +95,10 @@ struct igl_lighting {
     struct igl_material front;          /* in-use copies (lmcolor edits) */
     struct igl_material back;
     int lmcolor_mode;
+    unsigned long builds;               /* setups built so far */
 };
+
+/* The most bytes igl_light_copy writes (light.h): both setups. */
+#define IGL_LIGHT_COPY_MOST (16 + 2 * sizeof(struct igl_light_setup))
 
 #endif

@@ -447,6 +447,21 @@ static void normal_matrix(const float m[4][4], float n[3][3])
     n[2][2] = (float)(c22 * s);
 }
 
+void igl_normal_to_eye(const float nm[3][3], const float n[3], float out[3])
+{
+    float x = n[0], y = n[1], z = n[2];
+    double len;
+    out[0] = x * nm[0][0] + y * nm[1][0] + z * nm[2][0];
+    out[1] = x * nm[0][1] + y * nm[1][1] + z * nm[2][1];
+    out[2] = x * nm[0][2] + y * nm[1][2] + z * nm[2][2];
+    /* Normals are renormalised after transformation (scale, NAUTO). */
+    len = sqrt((double)out[0] * out[0] + (double)out[1] * out[1] +
+               (double)out[2] * out[2]);
+    if (len > 0 && isfinite(len))
+        for (int j = 0; j < 3; j++)
+            out[j] = (float)(out[j] / len);
+}
+
 void igl_matrix_update(struct igl_matrices *m)
 {
     const float (*mv)[4];
@@ -460,6 +475,7 @@ void igl_matrix_update(struct igl_matrices *m)
                      (const float (*)[4])m->projection);
     normal_matrix(mv, m->normal_matrix);
     m->dirty = 0;
+    m->updates++;
 }
 
 /* ---- viewport and screen mask --------------------------------------- */

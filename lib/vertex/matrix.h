@@ -46,6 +46,11 @@ void igl_matrix_init(struct igl_state *st, int width, int height);
 /* Recomputes the derived matrices if anything changed. */
 void igl_matrix_update(struct igl_matrices *m);
 
+/* Normal n to eye space with normal matrix nm (struct igl_matrices'),
+ * made a unit vector again in double unless its length is 0 or not
+ * finite: the one way, on every thread. */
+void igl_normal_to_eye(const float nm[3][3], const float n[3], float out[3]);
+
 /* The ModelView in MVIEWING/MPROJECTION, the single matrix in MSINGLE. */
 const float (*igl_matrix_modelview(const struct igl_matrices *m))[4];
 

@@ -23,6 +23,8 @@ void igl_state_init(struct igl_state *st, int width, int height)
     as.prim = IGL_PRIM_NONE;
     as.count = 0;
     as.pending_from = 0;
+    as.light_later = 0;
+    as.unlit = 0;
     st->as = as;
     igl_matrix_init(st, width, height);
     st->color[3] = 1.0f;
