@@ -125,12 +125,14 @@ void igl_prim_emit_polygon(struct igl_context *c, struct igl_window *w,
     X = (int32_t *)(Z + m);
     Y = X + m;
     igl_viewport_map(st, &map);
-    if (out ? !igl_prim_window_polygon(&map, st->backface, st->frontface, twoside, m,
-                              out[0].p, out[0].a, out[0].a + 4, sizeof *out,
-                              X, Y, Z, col, &back)
-            : !igl_prim_window_polygon(&map, st->backface, st->frontface, twoside, m,
-                              v[0].clip, v[0].front, v[0].back, sizeof *v,
-                              X, Y, Z, col, &back))
+    if (out ? !igl_prim_window_polygon(&map, st->backface, st->frontface,
+                                       twoside, m, out[0].p, out[0].a,
+                                       out[0].a + 4, sizeof *out, X, Y, Z,
+                                       col, &back)
+            : !igl_prim_window_polygon(&map, st->backface, st->frontface,
+                                       twoside, m, v[0].clip, v[0].front,
+                                       v[0].back, sizeof *v, X, Y, Z, col,
+                                       &back))
         return;
     igl_fragment_mode(c, w, &mode, 1, inclusive);
     memcpy(mode.flat_color, back ? v[flat].back : v[flat].front,

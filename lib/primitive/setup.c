@@ -3,14 +3,16 @@
  * setup.c - a polygon's set-up after clipping: the viewport mapping,
  * snapping, facing and the colours of the side shown, the same steps on
  * every thread.  And polygons left to the drawing threads (bands.h): a
- * polygon inside the view volume on its way to the framebuffer is
- * recorded as a job, and each band it reaches sets it up there with
- * the steps primitive_emit.c would take, so the bits are the same.  A lit polygon
- * whose vertices were left unlit (light.h, "lighting left for later") is
- * lit there too, from a copy of the window's lighting setups, and only
- * on the side it shows: a culled polygon is never lit.  Each window keeps
- * the state its jobs share (setup.h), rebuilt when what it comes from
- * changes.
+ * polygon on its way to the framebuffer is recorded as a job, and each
+ * band it reaches sets it up there with the steps primitive_emit.c would
+ * take, so the bits are the same.  A polygon whose vertices were left
+ * unlit (light.h, "lighting left for later") is lit there too, from a
+ * copy of the window's lighting setups, and only on the side it shows:
+ * a culled polygon is never lit.  One the view volume cuts is clipped
+ * there when it reaches a single band.  Work each band would do again
+ * (lighting, clipping) is done once on the program's thread for a
+ * polygon reaching several.  Each window keeps the state its jobs share
+ * (setup.h), rebuilt when what it comes from changes.
  */
 #include "primitive.h"
 #include "primitive_int.h"
@@ -26,6 +28,8 @@
 #include "matrix.h"
 #include "route.h"
 
+/* ---- the steps after clipping, on every thread ------------------------ */
+
 void igl_viewport_map(const struct igl_state *st, struct igl_window_map *m)
 {
     const struct igl_rect *v = &st->viewport;
@@ -39,13 +43,11 @@ void igl_viewport_map(const struct igl_state *st, struct igl_window_map *m)
     m->zspan = (double)st->zfar - (double)st->znear;
 }
 
-/* ---- the steps after clipping ------------------------------------------ */
-
 /* A polygon's steps after clipping, the same on every thread: its m
- * vertices (positions pos, each
- * stride bytes from the last) mapped to the window and snapped into X,
- * Y, Z, then faced.  Returns 0 when backface or frontface culls it, else
- * 1 with *back set when two-sided lighting shows its back. */
+ * vertices (positions pos, each stride bytes from the last) mapped to
+ * the window and snapped into X, Y, Z, then faced.  Returns 0 when
+ * backface or frontface culls it, else 1 with *back set when two-sided
+ * lighting shows its back. */
 int igl_prim_window_points(const struct igl_window_map *map, int backface,
                            int frontface, int twoside, long m,
                            const float *pos, size_t stride, int32_t *X,
@@ -489,6 +491,7 @@ int igl_prim_defer_unlit_polygon(struct igl_context *c, struct igl_window *w,
     struct igl_raster_target t;
     struct igl_setup_cache *sc;
     struct igl_lit_cache *lc;
+    const struct lit_state_head *h;
     union job_room job;
     double box[4];
     size_t bytes;
@@ -499,12 +502,12 @@ int igl_prim_defer_unlit_polygon(struct igl_context *c, struct igl_window *w,
         !(sc = setup_state(c, w, twoside, 0)))
         return 0;
     lc = lit_state(&w->st, sc, nm);
+    h = (const struct lit_state_head *)lc->state;
     window_box(&sc->state.map, v, n, box);
     if (igl_bands_job_reach(&t, box) > 1)
         bytes = lit_job(&job, v, n, flat, twoside, 0, &w->st, nm);
     else
-        bytes = unlit_job(&job, v, n, flat,
-                          ((const struct lit_state_head *)lc->state)->needs_eye);
+        bytes = unlit_job(&job, v, n, flat, h->needs_eye);
     return igl_bands_defer_polygon(c, &t, box, lit_setup_on_thread,
                                    lc->state, lc->bytes, &lc->name, &job,
                                    bytes);
