@@ -246,14 +246,21 @@ static void define_lighting(void)
     lmdef(DEFLMODEL, 1, 0, model);
 }
 
-/* A polygon lit two-sided, of either winding, with a normal a vertex. */
-static void lit_polygon(fx_rng *r, double cx, double cy, double s)
+/* define_lighting's definitions bound: material 1 in front, 2 behind,
+ * light 1, the two-sided lighting model. */
+static void bind_lighting(void)
 {
-    int n = 3 + (int)fx_below(r, 3);
     lmbind(MATERIAL, 1);
     lmbind(BACKMATERIAL, 2);
     lmbind(LIGHT0, 1);
     lmbind(LMODEL, 1);
+}
+
+/* A polygon lit two-sided, of either winding, with a normal a vertex. */
+static void lit_polygon(fx_rng *r, double cx, double cy, double s)
+{
+    int n = 3 + (int)fx_below(r, 3);
+    bind_lighting();
     bgnpolygon();
     for (int i = 0; i < n; i++) {
         float nv[3] = { rnd(r, -1, 1), rnd(r, -1, 1), rnd(r, 0.2, 1) };
@@ -569,10 +576,7 @@ static void setup_single_changes(uint64_t seed, int w, int h)
     for (int i = 0; i < 16; i++)
         pat[i] = (unsigned short)fx_next(&r);
     defpattern(1, 16, pat);
-    lmbind(MATERIAL, 1);
-    lmbind(BACKMATERIAL, 2);
-    lmbind(LIGHT0, 1);
-    lmbind(LMODEL, 1);
+    bind_lighting();
     for (int cy = 0; cy + CELL <= h; cy += CELL)
         for (int cx = 0; cx + CELL <= w; cx += CELL) {
             double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
@@ -707,10 +711,7 @@ static void lighting_between_vertices(uint64_t seed, int w, int h)
     lmdef(DEFLIGHT, 4, 0, local_light);
     lmdef(DEFLMODEL, 3, 0, one_sided);
     lmdef(DEFLMODEL, 4, 0, viewer);
-    lmbind(MATERIAL, 1);
-    lmbind(BACKMATERIAL, 2);
-    lmbind(LIGHT0, 1);
-    lmbind(LMODEL, 1);
+    bind_lighting();
     for (int cy = -CELL / 2; cy + CELL / 2 <= h; cy += CELL)
         for (int cx = -CELL / 2; cx + CELL / 2 <= w; cx += CELL) {
             double mx = cx + CELL / 2.0, my = cy + CELL / 2.0;
@@ -769,9 +770,7 @@ static void clipped_scene(uint64_t seed, int w, int h)
     lit_scene_begin();
     perspective(600, (float)w / (float)h, 0.5f, 60.0f);
     lookat(0, 1.5f, 4, 0, 0, -10, 0);
-    lmbind(MATERIAL, 1);
-    lmbind(BACKMATERIAL, 2);
-    lmbind(LIGHT0, 1);
+    bind_lighting();
     for (int i = 0; i < 160; i++) {
         float x = rnd(&r, -25, 25), z = rnd(&r, -45, 6);
         float sx = rnd(&r, 0.5, 9), sz = rnd(&r, 0.5, i % 3 ? 9 : 40);

@@ -28,17 +28,11 @@
 
 /* ---- vertices -------------------------------------------------------- */
 
-static void eye_normal(const struct igl_state *st, const float n[3],
-                       float out[3])
-{
-    igl_normal_to_eye((const float (*)[3])st->m.normal_matrix, n, out);
-}
-
 static void light_with(struct igl_context *c, struct igl_state *st,
                        struct igl_vertex *v, const float normal[3])
 {
     float n[3];
-    eye_normal(st, normal, n);
+    igl_normal_to_eye((const float (*)[3])st->m.normal_matrix, normal, n);
     igl_light_vertex(c, st, v->eye, n, v->front, v->back);
     v->light = IGL_VERTEX_LIT;
 }
